@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.20)
+project(demv LANGUAGES CXX)
+
+# demv: a verification harness for DEM contact models (see README.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+
+# The contact kernel and the engine are header-only templates (Eigen only), so
+# the same physics can be built into other hosts.
+add_library(demv_kernel INTERFACE)
+target_include_directories(demv_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demv_kernel INTERFACE Eigen3::Eigen)
+
+set(DEMV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+
+add_library(demv_core STATIC
+  model/engine/run_scene.cpp
+  model/engine/instantiate_proposed.cpp
+  model/engine/instantiate_liggghts_history.cpp
+  model/engine/instantiate_incremental_rescale.cpp
+  model/engine/instantiate_lammps_linear_history.cpp
+  model/engine/instantiate_lammps_mindlin.cpp
+  model/engine/instantiate_lammps_mindlin_rescale.cpp
+  model/engine/instantiate_lammps_mindlin_force.cpp
+  model/engine/instantiate_lammps_mindlin_rescale_force.cpp
+  model/engine/instantiate_none.cpp
+  model/case/case.cpp
+  model/case/case_to_scene.cpp
+  model/app/json_writer.cpp
+  model/app/run_writer.cpp
+  model/app/run_case.cpp
+)
+target_link_libraries(demv_core PUBLIC demv_kernel yaml-cpp)
+target_compile_options(demv_core PRIVATE ${DEMV_WARNINGS})
+
+add_executable(demv model/app/demv.cpp)
+target_link_libraries(demv PRIVATE demv_core)
+target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
+
+enable_testing()
+add_subdirectory(model/tests)

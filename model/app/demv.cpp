@@ -1,0 +1,127 @@
+// demv — the native runner.
+//   demv run CASE.yaml [--set key.path=value ...] [--out DIR]
+//   demv suite [--out DIR] CASE.yaml ...   every case with every native tangential model
+//   demv models                            the model names
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "../case/case.h"
+#include "../case/case_error.h"
+#include "number_format.h"
+#include "run_case.h"
+
+namespace fs = std::filesystem;
+using namespace demv;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  demv run CASE.yaml [--set key.path=value ...] [--out DIR]\n"
+    "  demv suite [--out DIR] CASE.yaml ...\n"
+    "  demv models\n";
+
+int usage_error(const std::string& why) {
+  std::cerr << "demv: " << why << "\n" << kUsage;
+  return 2;
+}
+
+int cmd_run(const std::vector<std::string>& args) {
+  std::string file;
+  std::vector<std::string> overrides;
+  std::string out;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--set" || args[k] == "--out") {
+      if (k + 1 >= args.size()) return usage_error(args[k] + " needs a value");
+      if (args[k] == "--set") {
+        overrides.push_back(args[k + 1]);
+      } else {
+        out = args[k + 1];
+      }
+      ++k;
+    } else if (file.empty()) {
+      file = args[k];
+    } else {
+      return usage_error("unexpected argument '" + args[k] + "'");
+    }
+  }
+  if (file.empty()) return usage_error("run needs a case file");
+  const Case c = load_case(file, overrides);
+  const fs::path dir = out.empty() ? fs::path("runs") / c.name : fs::path(out);
+  const CaseRun r = run_case(c, dir);
+  std::printf("%s: %s, %ld steps of %.6g s, %zu contact episode(s), %.3f s -> %s\n", c.name.c_str(),
+              std::string(tangential_name(c.contact.model.tangential)).c_str(), c.steps, c.dt,
+              r.result.episodes.size(), r.wall_seconds, dir.string().c_str());
+  if (r.result.ledger) {
+    const double e0 = r.energy.e0;
+    std::printf("  E0 = %.6g J, max|residual|/E0 = %.3e, lost_at_separation/E0 = %.3e\n", e0,
+                r.energy.max_abs_residual / std::fabs(e0), r.result.final_ledger.lost_at_separation / std::fabs(e0));
+  }
+  return 0;
+}
+
+int cmd_suite(const std::vector<std::string>& args) {
+  std::string out = "runs/suite";
+  std::vector<std::string> files;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--out") {
+      if (k + 1 >= args.size()) return usage_error("--out needs a value");
+      out = args[++k];
+    } else {
+      files.push_back(args[k]);
+    }
+  }
+  if (files.empty()) return usage_error("suite needs case files");
+  std::printf("%-34s %-30s %8s %8s %12s %14s %14s %9s\n", "case", "model", "steps", "contacts", "E0 [J]",
+              "max|res|/E0", "lost/E0", "wall [s]");
+  int failures = 0;
+  for (const std::string& file : files) {
+    for (std::string_view model : kTangentialNames) {
+      try {
+        const Case c = load_case(file, {"contact.tangential=" + std::string(model)});
+        const CaseRun r = run_case(c, fs::path(out) / c.name / std::string(model));
+        const double e0 = std::fabs(r.energy.e0);
+        std::printf("%-34s %-30s %8ld %8zu %12.5e %14.3e %14.3e %9.3f\n", c.name.c_str(), std::string(model).c_str(),
+                    c.steps, r.result.episodes.size(), r.energy.e0, r.energy.max_abs_residual / e0,
+                    r.result.final_ledger.lost_at_separation / e0, r.wall_seconds);
+      } catch (const std::exception& e) {
+        ++failures;
+        std::printf("%-34s %-30s FAILED: %s\n", file.c_str(), std::string(model).c_str(), e.what());
+      }
+      std::fflush(stdout);
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return usage_error("no command");
+  const std::string cmd = args.front();
+  args.erase(args.begin());
+  try {
+    if (cmd == "run") return cmd_run(args);
+    if (cmd == "suite") return cmd_suite(args);
+    if (cmd == "models") {
+      for (std::string_view m : kTangentialNames) std::cout << m << "\n";
+      return 0;
+    }
+    if (cmd == "--help" || cmd == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    return usage_error("unknown command '" + cmd + "'");
+  } catch (const CaseError& e) {
+    std::cerr << "demv: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "demv: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,23 @@
+#include "run_case.h"
+
+#include <chrono>
+
+#include "../case/case_to_scene.h"
+#include "../engine/run_scene.h"
+
+namespace demv {
+
+CaseRun run_case(const Case& c, const std::filesystem::path& out_dir) {
+  Scene scene = make_scene(c);
+  RunWriter writer(out_dir, c.output_every, c.output_energy);
+  const unsigned features = required_features(scene, c.contact.model, c.output_energy);
+  const auto t0 = std::chrono::steady_clock::now();
+  CaseRun run;
+  run.result = run_scene(scene, c.contact.model, features, writer);
+  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.energy = writer.energy();
+  writer.finish(c, run.result, run.wall_seconds);
+  return run;
+}
+
+}  // namespace demv

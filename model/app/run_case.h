@@ -1,0 +1,20 @@
+// run_case.h — one case, one model: build the scene, run it, write its outputs.
+#pragma once
+
+#include <filesystem>
+
+#include "../case/case.h"
+#include "../engine/observer.h"
+#include "run_writer.h"
+
+namespace demv {
+
+struct CaseRun {
+  RunResult result;
+  EnergySummary energy;
+  double wall_seconds = 0.0;
+};
+
+CaseRun run_case(const Case& c, const std::filesystem::path& out_dir);
+
+}  // namespace demv

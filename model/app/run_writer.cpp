@@ -1,0 +1,200 @@
+#include "run_writer.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "../engine/features.h"
+#include "json_writer.h"
+#include "number_format.h"
+
+namespace demv {
+
+namespace fs = std::filesystem;
+
+fs::path temporary_name(const fs::path& final_path) {
+  std::string name = ".";
+  name += final_path.filename().string();
+  name += ".partial";
+  return final_path.parent_path() / name;
+}
+
+namespace {
+
+std::ofstream open_partial(const fs::path& dir, const char* name, const char* header) {
+  std::ofstream f(temporary_name(dir / name), std::ios::binary | std::ios::trunc);
+  if (!f) throw std::runtime_error("cannot write " + (dir / name).string());
+  f << header << '\n';
+  return f;
+}
+
+void put(std::string& line, double v) {
+  line += ',';
+  append_number(line, v);
+}
+
+void put(std::string& line, const Vec3& v) {
+  put(line, v.x());
+  put(line, v.y());
+  put(line, v.z());
+}
+
+void close_into_place(std::ofstream& f, const fs::path& dir, const char* name) {
+  if (!f.is_open()) return;
+  f.close();
+  if (!f) throw std::runtime_error("error while writing " + (dir / name).string());
+  fs::rename(temporary_name(dir / name), dir / name);
+}
+
+}  // namespace
+
+RunWriter::RunWriter(fs::path dir, long every, bool energy) : dir_(std::move(dir)), every_(every), energy_on_(energy) {
+  fs::create_directories(dir_);
+  trajectory_ = open_partial(dir_, "trajectory.csv", kTrajectoryHeader);
+  contacts_ = open_partial(dir_, "contacts.csv", kContactsHeader);
+  if (energy_on_) energy_file_ = open_partial(dir_, "energy.csv", kEnergyHeader);
+}
+
+void RunWriter::on_step(const StepView& view) {
+  double total = 0.0;
+  if (view.ledger) {
+    total = view.ledger->total();
+    if (!have_e0_) {
+      energy_.e0 = total;
+      have_e0_ = true;
+    }
+    const double residual = total - energy_.e0;
+    if (!(std::fabs(residual) <= energy_.max_abs_residual)) energy_.max_abs_residual = std::fabs(residual);
+  }
+  if (view.step % every_ != 0) return;
+  const auto head = [&](std::string& l) {
+    l.clear();
+    l += std::to_string(view.step);
+    put(l, view.time);
+  };
+  for (const Particle& p : view.particles) {
+    head(line_);
+    line_ += ',' + std::to_string(p.id);
+    put(line_, p.x);
+    put(line_, p.v);
+    put(line_, p.w);
+    put(line_, p.f);
+    put(line_, p.t);
+    line_ += '\n';
+    trajectory_ << line_;
+  }
+  for (const ContactSample& c : view.contacts) {
+    head(line_);
+    line_ += ',' + std::to_string(c.i) + ',' + std::to_string(c.j);
+    put(line_, c.overlap);
+    put(line_, c.fn);
+    put(line_, c.ft);
+    put(line_, c.fe);
+    put(line_, c.lambda);
+    line_ += ',';
+    line_ += slip_state_name(c.state);
+    line_ += '\n';
+    contacts_ << line_;
+  }
+  if (energy_on_ && view.ledger) {
+    head(line_);
+    for (double t : view.ledger->terms()) put(line_, t);
+    put(line_, total);
+    put(line_, total - energy_.e0);
+    line_ += '\n';
+    energy_file_ << line_;
+  }
+}
+
+void RunWriter::finish(const Case& c, const RunResult& result, double wall_seconds) {
+  const std::string summary = summary_json(c, result, energy_, wall_seconds);
+  {
+    std::ofstream f(temporary_name(dir_ / "summary.json"), std::ios::binary | std::ios::trunc);
+    f << summary;
+    f.close();
+    if (!f) throw std::runtime_error("error while writing " + (dir_ / "summary.json").string());
+  }
+  close_into_place(trajectory_, dir_, "trajectory.csv");
+  close_into_place(contacts_, dir_, "contacts.csv");
+  close_into_place(energy_file_, dir_, "energy.csv");
+  fs::rename(temporary_name(dir_ / "summary.json"), dir_ / "summary.json");
+}
+
+std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("case");
+  j.yaml(c.as_run);
+  j.key("model");
+  j.string(tangential_name(c.contact.model.tangential));
+  j.key("model_detail");
+  j.begin_object();
+  j.key("normal");
+  j.string(kNormalLawNames[static_cast<std::size_t>(c.contact.normal)]);
+  j.key("damping");
+  j.string(kDampingModelNames[static_cast<std::size_t>(c.contact.damping)]);
+  j.key("tangential");
+  j.string(tangential_name(c.contact.model.tangential));
+  j.key("coulomb_check");
+  j.string(kCoulombCheckNames[static_cast<std::size_t>(c.contact.model.coulomb_check)]);
+  j.key("limit_force");
+  j.boolean(c.contact.limit_force);
+  j.key("compiled_features");
+  j.begin_array();
+  if (has(result.features, kLedger)) j.string("ledger");
+  if (has(result.features, kRotation)) j.string("rotation");
+  if (has(result.features, kWalls)) j.string("walls");
+  if (has(result.features, kGravity)) j.string("gravity");
+  j.end_array();
+  j.end_object();
+  j.key("dt");
+  j.number(c.dt);
+  j.key("steps");
+  j.integer(c.steps);
+  j.key("wall_seconds");
+  j.number(wall_seconds);
+  j.key("contacts");
+  j.begin_array();
+  for (const ContactEpisode& e : result.episodes) {
+    j.begin_object();
+    j.key("i");
+    j.integer(e.i);
+    j.key("j");
+    j.integer(e.j);
+    j.key("start_time");
+    j.number(e.start_time);
+    j.key("end_time");
+    if (e.end_time < 0.0) j.null(); else j.number(e.end_time);
+    j.key("max_overlap");
+    j.number(e.max_overlap);
+    j.key("max_normal_force");
+    j.number(e.max_normal_force);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("energy");
+  if (!result.ledger) {
+    j.null();
+  } else {
+    const EnergyLedger& l = result.final_ledger;
+    j.begin_object();
+    j.key("E0");
+    j.number(energy.e0);
+    j.key("max_abs_residual");
+    j.number(energy.max_abs_residual);
+    const auto terms = l.terms();
+    for (std::size_t k = 0; k < terms.size(); ++k) {
+      j.key(std::string(EnergyLedger::kTermNames[k]));
+      j.number(terms[k]);
+    }
+    j.key("total");
+    j.number(l.total());
+    j.key("residual");
+    j.number(l.total() - energy.e0);
+    j.end_object();
+  }
+  j.end_object();
+  return j.str() + "\n";
+}
+
+}  // namespace demv

@@ -1,0 +1,53 @@
+// run_writer.h — writes one run's outputs: trajectory.csv, energy.csv,
+// contacts.csv and summary.json. Every file is written under a temporary name
+// and renamed only when the run is complete, so a failed run never leaves a
+// file that looks whole.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../case/case.h"
+#include "../engine/observer.h"
+
+namespace demv {
+
+inline constexpr const char* kTrajectoryHeader = "step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz";
+inline constexpr const char* kEnergyHeader =
+    "step,time,ke_trans,ke_rot,pe_grav,pe_normal,pe_tangential,coupling,diss_normal,diss_tangential,"
+    "diss_friction,lost_at_separation,total,residual";
+inline constexpr const char* kContactsHeader = "step,time,i,j,overlap,fn,ftx,fty,ftz,fex,fey,fez,lambda,state";
+
+/// Energy figures of a run, gathered while it goes.
+struct EnergySummary {
+  double e0 = 0.0;
+  double max_abs_residual = 0.0;
+};
+
+class RunWriter : public StepObserver {
+ public:
+  RunWriter(std::filesystem::path dir, long every, bool energy);
+  void on_step(const StepView& view) override;
+  /// Writes summary.json and renames every file into place.
+  void finish(const Case& c, const RunResult& result, double wall_seconds);
+  const EnergySummary& energy() const { return energy_; }
+
+ private:
+  std::filesystem::path dir_;
+  long every_;
+  bool energy_on_;
+  std::ofstream trajectory_, energy_file_, contacts_;
+  EnergySummary energy_;
+  bool have_e0_ = false;
+  std::string line_;
+};
+
+/// Directory name of a run's temporary file.
+std::filesystem::path temporary_name(const std::filesystem::path& final_path);
+
+/// summary.json as text.
+std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds);
+
+}  // namespace demv

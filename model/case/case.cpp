@@ -1,0 +1,445 @@
+// case.cpp — reading, overriding and validating case files.
+#include "case.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "case_error.h"
+
+namespace demv {
+namespace {
+
+// ---- the schema: which keys each section allows -------------------------------
+
+const std::vector<std::string> kTopKeys = {"name",  "description", "time",      "gravity", "materials",
+                                           "contact", "particles", "walls", "output", "oracles"};
+const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
+const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
+const std::vector<std::string> kContactKeys = {"normal",      "damping",    "damping_coefficient", "tangential",
+                                               "coulomb_check", "restitution", "friction",          "kn",
+                                               "kt_over_kn",  "tangential_damping_ratio", "limit_force"};
+const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
+const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material"};
+const std::vector<std::string> kOutputKeys = {"every", "energy"};
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+template <std::size_t N>
+std::vector<std::string> names_of(const std::array<std::string_view, N>& a) {
+  return {a.begin(), a.end()};
+}
+
+/// Keys allowed under the section at `path` (dotted, list indices as numbers);
+/// nullopt: any key (a map of names, or a subtree the harness reads).
+std::optional<std::vector<std::string>> allowed_keys(const std::vector<std::string>& path) {
+  if (path.empty()) return kTopKeys;
+  const std::string& top = path[0];
+  if (path.size() == 1) {
+    if (top == "time") return kTimeKeys;
+    if (top == "contact") return kContactKeys;
+    if (top == "output") return kOutputKeys;
+    if (top == "materials" || top == "oracles") return std::nullopt;
+    return std::vector<std::string>{};
+  }
+  if (top == "oracles") return std::nullopt;
+  if (path.size() == 2) {
+    if (top == "materials") return kMaterialKeys;
+    if (top == "particles") return kParticleKeys;
+    if (top == "walls") return kWallKeys;
+  }
+  return std::vector<std::string>{};
+}
+
+// ---- a reader that knows where it is ----------------------------------------
+
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = true;
+  bool hi_open = true;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string text() const {
+    auto num = [](double x) {
+      if (std::isinf(x)) return std::string(x > 0 ? "inf" : "-inf");
+      std::ostringstream o;
+      o << x;
+      return o.str();
+    };
+    return std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+  }
+};
+
+const Range kPositive{0.0, std::numeric_limits<double>::infinity(), true, true};
+const Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false, true};
+const Range kPoisson{-1.0, 0.5, true, true};
+const Range kRestitution{0.0, 1.0, true, false};
+const Range kAnyFinite{};
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw CaseError(file_, field, problem);
+  }
+
+  void check_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& allowed) const {
+    if (!map.IsMap()) fail(where, "must be a mapping with keys " + join(allowed));
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+        fail(where.empty() ? k : where + "." + k, "unknown field (valid in " + (where.empty() ? "the case" : where) +
+                                                      ": " + join(allowed) + ")");
+    }
+  }
+
+  static bool is_null(const YAML::Node& n) { return !n.IsDefined() || n.IsNull(); }
+
+  double number(const YAML::Node& n, const std::string& field, const Range& r) const {
+    if (!n.IsScalar()) fail(field, "must be a number in " + r.text());
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, "'" + n.Scalar() + "' is not a number (valid: " + r.text() + ")");
+    }
+    if (!std::isfinite(v) || !r.contains(v)) fail(field, "value " + n.Scalar() + " is outside " + r.text());
+    return v;
+  }
+
+  double required_number(const YAML::Node& map, const std::string& where, const std::string& key, const Range& r) const {
+    const std::string field = where.empty() ? key : where + "." + key;
+    if (is_null(map[key])) fail(field, "missing required field (a number in " + r.text() + ")");
+    return number(map[key], field, r);
+  }
+
+  std::optional<double> optional_number(const YAML::Node& map, const std::string& where, const std::string& key,
+                                        const Range& r) const {
+    if (is_null(map[key])) return std::nullopt;
+    return number(map[key], where + "." + key, r);
+  }
+
+  long integer(const YAML::Node& n, const std::string& field, long lo) const {
+    const double v = number(n, field, Range{static_cast<double>(lo), std::numeric_limits<double>::infinity(), false, true});
+    if (std::floor(v) != v || v > 9.0e15) fail(field, "must be a whole number >= " + std::to_string(lo));
+    return static_cast<long>(v);
+  }
+
+  std::string text(const YAML::Node& map, const std::string& where, const std::string& key, bool required,
+                   const std::string& fallback = "") const {
+    const std::string field = where.empty() ? key : where + "." + key;
+    const YAML::Node n = map[key];
+    if (is_null(n)) {
+      if (required) fail(field, "missing required field");
+      return fallback;
+    }
+    if (!n.IsScalar()) fail(field, "must be a single value");
+    return n.Scalar();
+  }
+
+  std::string choice(const YAML::Node& map, const std::string& where, const std::string& key,
+                     const std::vector<std::string>& valid, const std::string& fallback) const {
+    const std::string field = where + "." + key;
+    const std::string v = text(map, where, key, fallback.empty(), fallback);
+    if (std::find(valid.begin(), valid.end(), v) == valid.end())
+      fail(field, "unknown model '" + v + "' (valid: " + join(valid) + ")");
+    return v;
+  }
+
+  bool boolean(const YAML::Node& map, const std::string& where, const std::string& key, bool fallback) const {
+    const YAML::Node n = map[key];
+    if (is_null(n)) return fallback;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(where + "." + key, "must be true or false");
+    }
+  }
+
+  Vec3 vector3(const YAML::Node& map, const std::string& where, const std::string& key, bool required) const {
+    const std::string field = where.empty() ? key : where + "." + key;
+    const YAML::Node n = map[key];
+    if (is_null(n)) {
+      if (required) fail(field, "missing required field (a list of 3 numbers)");
+      return Vec3::Zero();
+    }
+    if (!n.IsSequence() || n.size() != 3) fail(field, "must be a list of 3 numbers");
+    Vec3 v;
+    for (int k = 0; k < 3; ++k) v[k] = number(n[k], field + "[" + std::to_string(k) + "]", kAnyFinite);
+    return v;
+  }
+
+ private:
+  std::string file_;
+};
+
+// ---- --set overrides ---------------------------------------------------------
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  return parts;
+}
+
+bool is_index(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+void apply_override(YAML::Node root, const std::string& file, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseError(file, "", "--set '" + assignment + "': expected key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  const std::vector<std::string> parts = split_path(path);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw CaseError(file, path, "--set value '" + text + "' is not valid YAML: " + e.msg);
+  }
+  std::vector<YAML::Node> chain{root};
+  std::vector<std::string> walked;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string& part = parts[k];
+    YAML::Node here = chain.back();
+    const bool last = k + 1 == parts.size();
+    if (here.IsSequence()) {
+      if (!is_index(part) || std::stoul(part) >= here.size())
+        throw CaseError(file, path, "--set: '" + part + "' is not an index of the " + std::to_string(here.size()) +
+                                        " entries of '" + join(walked) + "'");
+      const std::size_t idx = std::stoul(part);
+      if (last) {
+        here[idx] = value;
+        return;
+      }
+      chain.push_back(here[idx]);
+    } else {
+      const auto allowed = allowed_keys(walked);
+      if (allowed && std::find(allowed->begin(), allowed->end(), part) == allowed->end()) {
+        std::string where;
+        for (const auto& w : walked) where += (where.empty() ? "" : ".") + w;
+        throw CaseError(file, path, "--set: unknown key '" + part + "'" +
+                                        (allowed->empty() ? " ('" + where + "' has no fields)"
+                                                          : " (valid in " + (where.empty() ? "the case" : where) +
+                                                                ": " + join(*allowed) + ")"));
+      }
+      if (last) {
+        here[part] = value;
+        return;
+      }
+      if (!here[part].IsDefined() || here[part].IsNull()) {
+        if (!allowed) {
+          here[part] = YAML::Node(YAML::NodeType::Map);
+        } else {
+          throw CaseError(file, path, "--set: '" + part + "' is not present in the case; set it whole");
+        }
+      }
+      chain.push_back(here[part]);
+    }
+    walked.push_back(part);
+  }
+}
+
+// ---- sections ------------------------------------------------------------------
+
+std::vector<std::string> contact_model_names() { return names_of(kTangentialNames); }
+
+void read_time(const Reader& rd, const YAML::Node& root, Case& c) {
+  if (Reader::is_null(root["time"])) rd.fail("time", "missing required field (dt and one of duration, steps)");
+  const YAML::Node t = root["time"];
+  rd.check_keys(t, "time", kTimeKeys);
+  c.dt = rd.required_number(t, "time", "dt", kPositive);
+  const bool has_duration = !Reader::is_null(t["duration"]);
+  const bool has_steps = !Reader::is_null(t["steps"]);
+  if (has_duration == has_steps) rd.fail("time", "give exactly one of duration (s, > 0) and steps (>= 1)");
+  if (has_steps) {
+    c.steps = rd.integer(t["steps"], "time.steps", 1);
+  } else {
+    const double duration = rd.number(t["duration"], "time.duration", kPositive);
+    c.steps = std::max(1L, std::lround(duration / c.dt));
+  }
+}
+
+void read_materials(const Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node m = root["materials"];
+  if (Reader::is_null(m) || !m.IsMap() || m.size() == 0)
+    rd.fail("materials", "missing required field (a mapping of material names)");
+  for (const auto& kv : m) {
+    const std::string name = kv.first.as<std::string>();
+    const std::string where = "materials." + name;
+    rd.check_keys(kv.second, where, kMaterialKeys);
+    CaseMaterial cm;
+    cm.name = name;
+    cm.material.youngs_modulus = rd.required_number(kv.second, where, "youngs_modulus", kPositive);
+    cm.material.poisson_ratio = rd.required_number(kv.second, where, "poisson_ratio", kPoisson);
+    cm.material.density = rd.required_number(kv.second, where, "density", kPositive);
+    c.materials.push_back(cm);
+  }
+}
+
+void read_contact(const Reader& rd, const YAML::Node& root, Case& c) {
+  const std::string w = "contact";
+  if (Reader::is_null(root[w])) rd.fail(w, "missing required field");
+  const YAML::Node n = root[w];
+  rd.check_keys(n, w, kContactKeys);
+  CaseContact& k = c.contact;
+  const std::string normal = rd.choice(n, w, "normal", names_of(kNormalLawNames), "");
+  k.normal = normal == "hooke" ? NormalLaw::hooke : NormalLaw::hertz;
+  const std::string damping = rd.choice(n, w, "damping", names_of(kDampingModelNames), "liggghts");
+  for (std::size_t i = 0; i < kDampingModelNames.size(); ++i)
+    if (kDampingModelNames[i] == damping) k.damping = static_cast<DampingModel>(i);
+  const std::string tangential = rd.choice(n, w, "tangential", contact_model_names(), "");
+  k.model.tangential = *tangential_kind(tangential);
+  const std::string check = rd.choice(n, w, "coulomb_check", names_of(kCoulombCheckNames), "elastic");
+  k.model.coulomb_check = check == "elastic" ? CoulombCheck::elastic : CoulombCheck::total;
+  k.restitution = rd.required_number(n, w, "restitution", kRestitution);
+  k.friction = rd.required_number(n, w, "friction", kNonNegative);
+  k.kn = rd.optional_number(n, w, "kn", kPositive);
+  k.kt_over_kn = rd.optional_number(n, w, "kt_over_kn", kPositive);
+  k.tangential_damping_ratio = rd.optional_number(n, w, "tangential_damping_ratio", kNonNegative);
+  k.limit_force = rd.boolean(n, w, "limit_force", false);
+  const Range coefficient_range = k.damping == DampingModel::tsuji ? kRestitution : kNonNegative;
+  k.damping_coefficient = rd.optional_number(n, w, "damping_coefficient", coefficient_range);
+  if (k.damping != DampingModel::liggghts && !k.damping_coefficient)
+    rd.fail("contact.damping_coefficient", "required by damping '" + damping + "' (a number in " +
+                                               coefficient_range.text() + ")");
+  if (k.normal == NormalLaw::hooke && !k.kn) rd.fail("contact.kn", "required by normal 'hooke' (N/m, in (0, inf))");
+  if (k.normal == NormalLaw::hertz && k.kn) rd.fail("contact.kn", "only for normal 'hooke'; hertz takes E* from the materials");
+}
+
+void read_particles(const Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node ps = root["particles"];
+  if (Reader::is_null(ps) || !ps.IsSequence() || ps.size() == 0)
+    rd.fail("particles", "missing required field (a list of at least one particle)");
+  std::set<int> ids;
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    const std::string w = "particles." + std::to_string(k);
+    rd.check_keys(ps[k], w, kParticleKeys);
+    CaseParticle p;
+    if (Reader::is_null(ps[k]["id"])) rd.fail(w + ".id", "missing required field (a whole number >= 0)");
+    p.id = static_cast<int>(rd.integer(ps[k]["id"], w + ".id", 0));
+    if (!ids.insert(p.id).second) rd.fail(w + ".id", "duplicate particle id " + std::to_string(p.id));
+    p.material = rd.text(ps[k], w, "material", true);
+    if (c.material_index(p.material) < 0) rd.fail(w + ".material", "unknown material '" + p.material + "'");
+    p.radius = rd.required_number(ps[k], w, "radius", kPositive);
+    p.position = rd.vector3(ps[k], w, "position", true);
+    p.velocity = rd.vector3(ps[k], w, "velocity", false);
+    p.angular_velocity = rd.vector3(ps[k], w, "angular_velocity", false);
+    c.particles.push_back(p);
+  }
+}
+
+void read_walls(const Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node ws = root["walls"];
+  if (Reader::is_null(ws)) return;
+  if (!ws.IsSequence()) rd.fail("walls", "must be a list of walls");
+  for (std::size_t k = 0; k < ws.size(); ++k) {
+    const std::string w = "walls." + std::to_string(k);
+    rd.check_keys(ws[k], w, kWallKeys);
+    const std::string type = rd.text(ws[k], w, "type", false, "plane");
+    if (type != "plane") rd.fail(w + ".type", "unknown wall type '" + type + "' (valid: plane)");
+    CaseWall cw;
+    cw.point = rd.vector3(ws[k], w, "point", true);
+    const Vec3 normal = rd.vector3(ws[k], w, "normal", true);
+    if (!(normal.norm() > 0.0)) rd.fail(w + ".normal", "must have non-zero length");
+    cw.normal = normal.normalized();
+    cw.material = rd.text(ws[k], w, "material", true);
+    if (c.material_index(cw.material) < 0) rd.fail(w + ".material", "unknown material '" + cw.material + "'");
+    c.walls.push_back(cw);
+  }
+}
+
+void read_output(const Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node o = root["output"];
+  if (Reader::is_null(o)) return;
+  rd.check_keys(o, "output", kOutputKeys);
+  if (!Reader::is_null(o["every"])) c.output_every = rd.integer(o["every"], "output.every", 1);
+  c.output_energy = rd.boolean(o, "output", "energy", true);
+}
+
+void check_initial_overlaps(const Reader& rd, const Case& c) {
+  for (std::size_t a = 0; a < c.particles.size(); ++a) {
+    const CaseParticle& p = c.particles[a];
+    for (std::size_t b = a + 1; b < c.particles.size(); ++b) {
+      const CaseParticle& q = c.particles[b];
+      const double overlap = p.radius + q.radius - (p.position - q.position).norm();
+      const double limit = kMaxInitialOverlapFraction * std::min(p.radius, q.radius);
+      if (overlap > limit) {
+        std::ostringstream o;
+        o << "particles " << p.id << " and " << q.id << " overlap by " << overlap << " m at t = 0 (allowed: up to "
+          << kMaxInitialOverlapFraction << " of the smaller radius, " << limit << " m)";
+        rd.fail("particles." + std::to_string(b) + ".position", o.str());
+      }
+    }
+    for (std::size_t w = 0; w < c.walls.size(); ++w) {
+      const double overlap = p.radius - (p.position - c.walls[w].point).dot(c.walls[w].normal);
+      const double limit = kMaxInitialOverlapFraction * p.radius;
+      if (overlap > limit) {
+        std::ostringstream o;
+        o << "particle " << p.id << " overlaps wall " << w << " by " << overlap << " m at t = 0 (allowed: up to "
+          << kMaxInitialOverlapFraction << " of its radius, " << limit << " m)";
+        rd.fail("particles." + std::to_string(a) + ".position", o.str());
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int Case::material_index(const std::string& n) const {
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    if (materials[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+
+Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw CaseError(file + ":" + std::to_string(e.mark.line + 1), "", "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw CaseError(file, "", "a case file must be a YAML mapping (see cases/README.md)");
+  for (const auto& o : overrides) apply_override(root, file, o);
+
+  const Reader rd(file);
+  rd.check_keys(root, "", kTopKeys);
+  Case c;
+  c.file = file;
+  c.name = rd.text(root, "", "name", true);
+  c.description = rd.text(root, "", "description", false);
+  read_time(rd, root, c);
+  c.gravity = rd.vector3(root, "", "gravity", false);
+  read_materials(rd, root, c);
+  read_contact(rd, root, c);
+  read_particles(rd, root, c);
+  read_walls(rd, root, c);
+  read_output(rd, root, c);
+  check_initial_overlaps(rd, c);
+  c.as_run = root;
+  return c;
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(path, "", "cannot open the case file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_case(ss.str(), path, overrides);
+}
+
+}  // namespace demv

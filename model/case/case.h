@@ -1,0 +1,78 @@
+// case.h — one collision setup as read from a case file (cases/README.md).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "../engine/tangential_models.h"
+#include "../kernel/materials.h"
+#include "../kernel/normal_force.h"
+#include "../kernel/vec3.h"
+
+namespace demv {
+
+/// Largest initial overlap a case may have, as a fraction of the smaller radius.
+inline constexpr double kMaxInitialOverlapFraction = 0.01;
+
+struct CaseMaterial {
+  std::string name;
+  Material material;
+};
+
+struct CaseContact {
+  NormalLaw normal = NormalLaw::hertz;
+  DampingModel damping = DampingModel::liggghts;
+  std::optional<double> damping_coefficient;
+  ModelChoice model;
+  double restitution = 1.0;
+  double friction = 0.0;
+  std::optional<double> kn;
+  std::optional<double> kt_over_kn;
+  std::optional<double> tangential_damping_ratio;
+  bool limit_force = false;
+};
+
+struct CaseParticle {
+  int id = 0;
+  std::string material;
+  double radius = 0.0;
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angular_velocity = Vec3::Zero();
+};
+
+struct CaseWall {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();  // unit length after reading
+  std::string material;
+};
+
+struct Case {
+  std::string file;
+  std::string name;
+  std::string description;
+  double dt = 0.0;
+  long steps = 0;
+  Vec3 gravity = Vec3::Zero();
+  std::vector<CaseMaterial> materials;
+  CaseContact contact;
+  std::vector<CaseParticle> particles;
+  std::vector<CaseWall> walls;
+  long output_every = 1;
+  bool output_energy = true;
+  YAML::Node as_run;  // the case after --set overrides
+
+  int material_index(const std::string& name) const;
+};
+
+/// Reads and validates a case file, applying `key.path=value` overrides first.
+/// Throws CaseError naming the file, the field and the valid range.
+Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from text already in memory (`file` names it in errors).
+Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace demv

@@ -1,0 +1,51 @@
+// case_to_scene.cpp — resolves a case's physical parameters per material pair.
+#include "case_to_scene.h"
+
+namespace demv {
+
+namespace {
+
+NormalParameters pair_parameters(const Case& c, const Material& a, const Material& b) {
+  const CaseContact& k = c.contact;
+  NormalParameters p;
+  p.law = k.normal;
+  p.damping = k.damping;
+  p.kn = k.kn.value_or(0.0);
+  p.youngs_eff = effective_youngs_modulus(a, b);
+  p.shear_eff = effective_shear_modulus(a, b);
+  p.beta = restitution_to_beta(k.restitution);
+  p.damping_coefficient = k.damping_coefficient.value_or(0.0);
+  if (k.damping == DampingModel::tsuji) p.damping_coefficient = tsuji_alpha(p.damping_coefficient);
+  p.kt_factor = k.kt_over_kn.value_or(1.0);
+  p.tangential_damping_ratio = k.tangential_damping_ratio.value_or(-1.0);
+  p.limit_force = k.limit_force;
+  return p;
+}
+
+}  // namespace
+
+Scene make_scene(const Case& c) {
+  Scene s;
+  s.dt = c.dt;
+  s.steps = c.steps;
+  s.gravity = c.gravity;
+  s.mu = c.contact.friction;
+  s.material_count = static_cast<int>(c.materials.size());
+  for (const CaseMaterial& a : c.materials)
+    for (const CaseMaterial& b : c.materials) s.pair_parameters.push_back(pair_parameters(c, a.material, b.material));
+  for (const CaseParticle& cp : c.particles) {
+    Particle p;
+    p.id = cp.id;
+    p.material = c.material_index(cp.material);
+    p.radius = cp.radius;
+    p.mass = sphere_mass(cp.radius, c.materials[static_cast<std::size_t>(p.material)].material.density);
+    p.x = cp.position;
+    p.v = cp.velocity;
+    p.w = cp.angular_velocity;
+    s.particles.push_back(p);
+  }
+  for (const CaseWall& cw : c.walls) s.walls.push_back(Wall{cw.point, cw.normal, c.material_index(cw.material)});
+  return s;
+}
+
+}  // namespace demv

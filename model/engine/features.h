@@ -1,0 +1,23 @@
+// features.h — what a scene uses, as compile-time flags of the stepper.
+//
+// One stepper instantiation per (tangential model, feature set); a scene runs
+// the one that matches it, so what it does not use is compiled out: the energy
+// ledger, rotation, walls, gravity; the tangential history is the tangential
+// model's own (`NoTangential` has none).
+#pragma once
+
+namespace demv {
+
+enum Feature : unsigned {
+  kLedger = 1u << 0,
+  kRotation = 1u << 1,
+  kWalls = 1u << 2,
+  kGravity = 1u << 3,
+};
+
+inline constexpr unsigned kFeatureCount = 4;
+inline constexpr unsigned kAllFeatures = (1u << kFeatureCount) - 1u;
+
+constexpr bool has(unsigned features, Feature f) { return (features & f) != 0u; }
+
+}  // namespace demv

@@ -1,0 +1,57 @@
+// observer.h — what the stepper shows of each step to whoever records it.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "../kernel/energy_ledger.h"
+#include "../kernel/tangential_slot.h"
+#include "scene.h"
+
+namespace demv {
+
+/// One active contact at one step. `j` is a particle id, or -1, -2, ... for walls.
+struct ContactSample {
+  int i = 0;
+  int j = 0;
+  double overlap = 0.0;
+  double fn = 0.0;
+  Vec3 ft = Vec3::Zero();
+  Vec3 fe = Vec3::Zero();
+  double lambda = 1.0;
+  SlipState state = SlipState::stick;
+};
+
+/// One contact from first touch to separation. Times are the zero crossings
+/// of the overlap, interpolated linearly between the steps on either side.
+struct ContactEpisode {
+  int i = 0;
+  int j = 0;
+  double start_time = 0.0;
+  double end_time = -1.0;  // negative while the contact lasts
+  double max_overlap = 0.0;
+  double max_normal_force = 0.0;
+};
+
+struct StepView {
+  long step = 0;
+  double time = 0.0;
+  std::span<const Particle> particles;
+  std::span<const ContactSample> contacts;
+  const EnergyLedger* ledger = nullptr;  // null when the ledger is compiled out
+};
+
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void on_step(const StepView& view) = 0;
+};
+
+struct RunResult {
+  std::vector<ContactEpisode> episodes;
+  EnergyLedger final_ledger;
+  bool ledger = false;
+  unsigned features = 0;
+};
+
+}  // namespace demv

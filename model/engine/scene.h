@@ -1,0 +1,53 @@
+// scene.h — particles, walls, gravity and contact parameters of one run.
+//
+// Particles are solid spheres, I = 2/5 m R^2 (materials.h). Walls are planes
+// through `point` with unit `normal` pointing into the domain; a wall is a
+// sphere of infinite radius and mass (MODEL.md §1).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "../kernel/materials.h"
+#include "../kernel/normal_force.h"
+#include "../kernel/vec3.h"
+
+namespace demv {
+
+struct Particle {
+  int id = 0;
+  int material = 0;
+  double radius = 0.0;
+  double mass = 0.0;
+  Vec3 x = Vec3::Zero();
+  Vec3 v = Vec3::Zero();
+  Vec3 w = Vec3::Zero();
+  Vec3 f = Vec3::Zero();
+  Vec3 t = Vec3::Zero();
+  double inertia() const { return kInertiaFactor * mass * radius * radius; }
+};
+
+struct Wall {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  int material = 0;
+};
+
+struct Scene {
+  std::vector<Particle> particles;
+  std::vector<Wall> walls;
+  Vec3 gravity = Vec3::Zero();
+  double dt = 0.0;
+  long steps = 0;
+  double mu = 0.0;
+  int material_count = 0;
+  /// normal-slot parameters by material pair, row-major material_count^2
+  std::vector<NormalParameters> pair_parameters;
+
+  const NormalParameters& parameters(int mi, int mj) const {
+    return pair_parameters[static_cast<std::size_t>(mi) * static_cast<std::size_t>(material_count) +
+                           static_cast<std::size_t>(mj)];
+  }
+};
+
+}  // namespace demv

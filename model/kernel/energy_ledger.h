@@ -1,0 +1,43 @@
+// energy_ledger.h — the energy ledger of MODEL.md §5.
+//
+//   total = ke_trans + ke_rot + pe_grav + pe_normal + pe_tangential + coupling
+//         + diss_normal + diss_tangential + diss_friction + lost_at_separation
+//   residual = total - total(t = 0)
+// State terms (ke_*, pe_*) are evaluated from the state at each full step;
+// the others are running sums of physical work (tangential_ledger.h).
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace demv {
+
+struct EnergyLedger {
+  double ke_trans = 0.0;
+  double ke_rot = 0.0;
+  double pe_grav = 0.0;
+  double pe_normal = 0.0;
+  double pe_tangential = 0.0;
+  double coupling = 0.0;
+  double diss_normal = 0.0;
+  double diss_tangential = 0.0;
+  double diss_friction = 0.0;
+  double lost_at_separation = 0.0;
+
+  static constexpr std::array<std::string_view, 10> kTermNames = {
+      "ke_trans",  "ke_rot",      "pe_grav",         "pe_normal",     "pe_tangential",
+      "coupling",  "diss_normal", "diss_tangential", "diss_friction", "lost_at_separation"};
+
+  std::array<double, 10> terms() const {
+    return {ke_trans, ke_rot,      pe_grav,         pe_normal,     pe_tangential,
+            coupling, diss_normal, diss_tangential, diss_friction, lost_at_separation};
+  }
+
+  double total() const {
+    double t = 0.0;
+    for (double v : terms()) t += v;
+    return t;
+  }
+};
+
+}  // namespace demv
