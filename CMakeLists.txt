@@ -39,6 +39,7 @@ add_library(demv_core STATIC
   model/app/json_writer.cpp
   model/app/run_writer.cpp
   model/app/run_case.cpp
+  model/app/resolved_case.cpp
 )
 target_link_libraries(demv_core PUBLIC demv_kernel yaml-cpp)
 target_compile_options(demv_core PRIVATE ${DEMV_WARNINGS})

@@ -1,6 +1,7 @@
 // demv — the native runner.
 //   demv run CASE.yaml [--set key.path=value ...] [--out DIR]
 //   demv suite [--out DIR] CASE.yaml ...   every case with every native tangential model
+//   demv resolve CASE.yaml [--set ...]     the validated case and its derived numbers, as JSON
 //   demv models                            the model names
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "../case/case.h"
 #include "../case/case_error.h"
 #include "number_format.h"
+#include "resolved_case.h"
 #include "run_case.h"
 
 namespace fs = std::filesystem;
@@ -23,6 +25,7 @@ constexpr const char* kUsage =
     "usage:\n"
     "  demv run CASE.yaml [--set key.path=value ...] [--out DIR]\n"
     "  demv suite [--out DIR] CASE.yaml ...\n"
+    "  demv resolve CASE.yaml [--set key.path=value ...]   the validated case as JSON\n"
     "  demv models\n";
 
 int usage_error(const std::string& why) {
@@ -61,6 +64,27 @@ int cmd_run(const std::vector<std::string>& args) {
     std::printf("  E0 = %.6g J, max|residual|/E0 = %.3e, lost_at_separation/E0 = %.3e\n", e0,
                 r.energy.max_abs_residual / std::fabs(e0), r.result.final_ledger.lost_at_separation / std::fabs(e0));
   }
+  return 0;
+}
+
+/// The case after overrides and validation, with the numbers derived from it,
+/// so that every other tool reads a case exactly as the native runner does.
+int cmd_resolve(const std::vector<std::string>& args) {
+  std::string file;
+  std::vector<std::string> overrides;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--set") {
+      if (k + 1 >= args.size()) return usage_error("--set needs a value");
+      overrides.push_back(args[++k]);
+    } else if (file.empty()) {
+      file = args[k];
+    } else {
+      return usage_error("unexpected argument '" + args[k] + "'");
+    }
+  }
+  if (file.empty()) return usage_error("resolve needs a case file");
+  const Case c = load_case(file, overrides);
+  std::cout << resolved_case_json(c);
   return 0;
 }
 
@@ -108,6 +132,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "suite") return cmd_suite(args);
+    if (cmd == "resolve") return cmd_resolve(args);
     if (cmd == "models") {
       for (std::string_view m : kTangentialNames) std::cout << m << "\n";
       return 0;

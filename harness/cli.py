@@ -1,0 +1,17 @@
+"""Command line of the harness: one sub-command per module."""
+import argparse
+import sys
+
+from harness import run_command
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="harness", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    run_command.register(sub)
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except run_command.HarnessError as e:
+        print(f"harness: {e}", file=sys.stderr)
+        return 1

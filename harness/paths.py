@@ -1,0 +1,8 @@
+"""Where the project's pieces are."""
+import os
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+CASES = REPO / "cases"
+BUILD = Path(os.environ.get("DEMV_BUILD_DIR", REPO / "build"))
+DEMV = Path(os.environ.get("DEMV_BIN", BUILD / "bin" / "demv"))
