@@ -242,11 +242,9 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
         return;
       }
       if (!here[part].IsDefined() || here[part].IsNull()) {
-        if (!allowed) {
-          here[part] = YAML::Node(YAML::NodeType::Map);
-        } else {
+        if (is_index(parts[k + 1]))
           throw CaseError(file, path, "--set: '" + part + "' is not present in the case; set it whole");
-        }
+        here[part] = YAML::Node(YAML::NodeType::Map);  // e.g. --set output.every=5 with no output section
       }
       chain.push_back(here[part]);
     }

@@ -268,7 +268,12 @@ class Stepper {
         continue;
       }
       if constexpr (kUseLedger) {
-        ledger_.lost_at_separation += spring_energy(rec.f_prev, rec.kt_prev);
+        // the spring's energy, less the work its last force still does on the
+        // particles over the half step after that evaluation (velocity Verlet
+        // applies it until the next half kick): what ending the contact with a
+        // loaded spring takes out of the ledger
+        const Vec3 du = s_.dt * tangential_velocity(i, j, rec.pending);
+        ledger_.lost_at_separation += spring_energy(rec.f_prev, rec.kt_prev) - 0.5 * rec.f_prev.dot(du);
         // the last contact step's viscous force acted for half a step more
         ledger_.diss_normal += 0.5 * s_.dt * rec.pending.power_normal;
         ledger_.diss_tangential += 0.5 * s_.dt * rec.pending.power_tangential;
@@ -279,6 +284,19 @@ class Stepper {
     open_keys_.resize(kept);
   }
 
+  /// Relative tangential velocity at contact (i, j) with the current particle
+  /// velocities and the contact geometry of the last evaluation.
+  Vec3 tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
+    const Vec3 zero = Vec3::Zero();
+    const Particle& pi = s_.particles[i];
+    const bool wall = j < 0;
+    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
+    const Vec3 vr = pi.v - (wall ? zero : pj->v);
+    Vec3 wr = zero;
+    if constexpr (kUseRotation) wr = pv.arms.velocity_i * pi.w + (wall ? zero : Vec3(pv.arms.velocity_j * pj->w));
+    return (vr - vr.dot(pv.n) * pv.n) - wr.cross(pv.n);
+  }
+
   /// Viscous power of this step's forces with the full-step velocities,
   /// integrated by the trapezoidal rule (nothing is booked at set-up).
   void book_viscous(bool setup) {
@@ -287,15 +305,9 @@ class Stepper {
     for (const auto& [i, j] : open_keys_) {
       PendingViscous& pv = contacts_.find(key(i, j))->second.pending;
       const Particle& pi = s_.particles[i];
-      const bool wall = j < 0;
-      const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
-      const Vec3 vr = pi.v - (wall ? zero : pj->v);
-      const double vn = vr.dot(pv.n);
-      Vec3 wr = zero;
-      if constexpr (kUseRotation) wr = pv.arms.velocity_i * pi.w + (wall ? zero : Vec3(pv.arms.velocity_j * pj->w));
-      const Vec3 vt = (vr - vn * pv.n) - wr.cross(pv.n);
-      const double p_normal = -pv.f_normal * vn;
-      const double p_tangential = -pv.f_tangential.dot(vt);
+      const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
+      const double p_normal = -pv.f_normal * vr.dot(pv.n);
+      const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
       if (!setup) {
         ledger_.diss_normal += half_dt * (pv.power_normal + p_normal);
         ledger_.diss_tangential += half_dt * (pv.power_tangential + p_tangential);

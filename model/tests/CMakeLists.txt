@@ -1,1 +1,21 @@
+# Unit tests (GoogleTest), label `unit`.
+include(GoogleTest)
 
+set(DEMV_UNIT_TESTS
+  test_slip_fraction
+  test_proposed_regimes
+  test_hertz_impact
+  test_linear_impact
+  test_energy_convergence
+  test_stock_ledger
+  test_bad_input
+  test_run_outputs
+)
+
+foreach(t ${DEMV_UNIT_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE demv_core GTest::gtest_main)
+  target_compile_options(${t} PRIVATE ${DEMV_WARNINGS})
+  target_compile_definitions(${t} PRIVATE DEMV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DEMV_BIN="$<TARGET_FILE:demv>")
+  gtest_discover_tests(${t} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,124 @@
+// Bad input: every case below is rejected with a message that names the file,
+// the field and the valid range (cases/README.md), before anything runs.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "model/case/case_error.h"
+#include "test_support.h"
+
+namespace demv::testing {
+namespace {
+
+const std::string kGood = R"(name: good
+time: {dt: 1.0e-7, steps: 10}
+materials:
+  glass: {youngs_modulus: 7.0e10, poisson_ratio: 0.25, density: 2500}
+contact: {normal: hertz, tangential: proposed, restitution: 0.9, friction: 0.3}
+particles:
+  - {id: 1, material: glass, radius: 1.0e-3, position: [-0.0011, 0, 0], velocity: [1, 0, 0]}
+  - {id: 2, material: glass, radius: 1.0e-3, position: [0.0011, 0, 0]}
+walls:
+  - {type: plane, point: [0, 0, -0.01], normal: [0, 0, 1], material: glass}
+)";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+struct Bad {
+  const char* label;
+  std::string text;
+  std::vector<std::string> overrides;
+  std::vector<std::string> must_mention;  // file, field, range or valid names
+};
+
+void PrintTo(const Bad& b, std::ostream* os) { *os << b.label; }
+
+class BadInput : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadInput, IsRejectedWithAClearMessage) {
+  const Bad& b = GetParam();
+  try {
+    parse_case(b.text, "cases/bad.yaml", b.overrides);
+    FAIL() << b.label << ": accepted";
+  } catch (const CaseError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("cases/bad.yaml", 0), 0u) << msg;
+    for (const auto& m : b.must_mention) EXPECT_NE(msg.find(m), std::string::npos) << "'" << m << "' not in: " << msg;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInput,
+    ::testing::Values(
+        Bad{"missing_required", replaced("  glass: {youngs_modulus: 7.0e10, ", "  glass: {"), {},
+            {"materials.glass.youngs_modulus", "missing", "(0, inf)"}},
+        Bad{"unknown_field", replaced("friction: 0.3}", "friction: 0.3, fricton: 0.2}"), {},
+            {"contact.fricton", "unknown field", "friction"}},
+        Bad{"unknown_top_field", kGood + "outputs: {every: 2}\n", {}, {"outputs", "unknown field", "output"}},
+        Bad{"zero_radius", replaced("radius: 1.0e-3, position: [-0.0011", "radius: 0, position: [-0.0011"), {},
+            {"particles.0.radius", "(0, inf)"}},
+        Bad{"negative_radius", replaced("radius: 1.0e-3, position: [0.0011", "radius: -1.0e-3, position: [0.0011"), {},
+            {"particles.1.radius", "(0, inf)"}},
+        Bad{"zero_density", replaced("density: 2500", "density: 0"), {}, {"materials.glass.density", "(0, inf)"}},
+        Bad{"negative_modulus", replaced("youngs_modulus: 7.0e10", "youngs_modulus: -7.0e10"), {},
+            {"materials.glass.youngs_modulus", "(0, inf)"}},
+        Bad{"poisson_high", replaced("poisson_ratio: 0.25", "poisson_ratio: 0.5"), {},
+            {"materials.glass.poisson_ratio", "(-1, 0.5)"}},
+        Bad{"poisson_low", replaced("poisson_ratio: 0.25", "poisson_ratio: -1"), {},
+            {"materials.glass.poisson_ratio", "(-1, 0.5)"}},
+        Bad{"restitution_zero", replaced("restitution: 0.9", "restitution: 0"), {}, {"contact.restitution", "(0, 1]"}},
+        Bad{"restitution_high", replaced("restitution: 0.9", "restitution: 1.5"), {}, {"contact.restitution", "(0, 1]"}},
+        Bad{"negative_friction", replaced("friction: 0.3", "friction: -0.1"), {}, {"contact.friction", "[0, inf)"}},
+        Bad{"unknown_model", replaced("tangential: proposed", "tangential: mindlin"), {},
+            {"contact.tangential", "unknown model 'mindlin'", "proposed", "liggghts_history", "lammps_mindlin_force"}},
+        Bad{"unknown_normal", replaced("normal: hertz", "normal: jkr"), {}, {"contact.normal", "hooke, hertz"}},
+        Bad{"unknown_damping", kGood, {"contact.damping=tsuji2"}, {"contact.damping", "viscoelastic"}},
+        Bad{"duplicate_ids", replaced("{id: 2,", "{id: 1,"), {}, {"particles.1.id", "duplicate"}},
+        Bad{"zero_wall_normal", replaced("normal: [0, 0, 1]", "normal: [0, 0, 0]"), {}, {"walls.0.normal", "non-zero"}},
+        Bad{"zero_dt", replaced("dt: 1.0e-7", "dt: 0"), {}, {"time.dt", "(0, inf)"}},
+        Bad{"negative_dt", replaced("dt: 1.0e-7", "dt: -1.0e-7"), {}, {"time.dt", "(0, inf)"}},
+        Bad{"initial_overlap", replaced("position: [0.0011, 0, 0]", "position: [0.0008, 0, 0]"), {},
+            {"particles.1.position", "overlap", "of the smaller radius"}},
+        Bad{"malformed_yaml", replaced("particles:\n", "particles: [\n"), {}, {"cases/bad.yaml:", "malformed YAML"}},
+        Bad{"malformed_yaml_line", kGood + "output: {every: 1\n", {}, {"cases/bad.yaml:12", "malformed YAML"}},
+        Bad{"unknown_set_key", kGood, {"contact.tangental=none"}, {"contact.tangental", "unknown key", "tangential"}},
+        Bad{"unknown_set_section", kGood, {"contacts.normal=hooke"}, {"contacts", "unknown key"}},
+        Bad{"set_index_out_of_range", kGood, {"particles.7.radius=1"}, {"particles.7.radius", "not an index"}},
+        Bad{"set_bad_value", kGood, {"time.dt=abc"}, {"time.dt", "not a number"}},
+        Bad{"hooke_without_kn", replaced("normal: hertz", "normal: hooke"), {}, {"contact.kn", "required"}},
+        Bad{"lammps_damping_without_coefficient", kGood, {"contact.damping=viscoelastic"},
+            {"contact.damping_coefficient", "required"}},
+        Bad{"unknown_material", replaced("{id: 2, material: glass", "{id: 2, material: steel"), {},
+            {"particles.1.material", "unknown material 'steel'"}},
+        Bad{"both_duration_and_steps", replaced("steps: 10", "steps: 10, duration: 1e-6"), {},
+            {"time", "exactly one of duration"}},
+        Bad{"vector_of_two", replaced("position: [-0.0011, 0, 0]", "position: [-0.0011, 0]"), {},
+            {"particles.0.position", "3 numbers"}}),
+    [](const auto& param_info) { return std::string(param_info.param.label); });
+
+TEST(GoodInput, TheBaseCaseIsAccepted) {
+  const Case c = parse_case(kGood, "cases/good.yaml");
+  EXPECT_EQ(c.steps, 10);
+  EXPECT_EQ(c.particles.size(), 2u);
+  EXPECT_NEAR(c.walls[0].normal.norm(), 1.0, 1e-15);
+}
+
+TEST(GoodInput, SetOverridesAnyField) {
+  const Case c = parse_case(kGood, "cases/good.yaml",
+                            {"contact.tangential=liggghts_history", "time.dt=2e-9", "particles.1.velocity=[0, 1, 0]",
+                             "contact.limit_force=true", "output.every=5"});
+  EXPECT_EQ(c.contact.model.tangential, TangentialKind::liggghts_history);
+  EXPECT_EQ(c.dt, 2e-9);
+  EXPECT_EQ(c.particles[1].velocity, Vec3(0, 1, 0));
+  EXPECT_TRUE(c.contact.limit_force);
+  EXPECT_EQ(c.output_every, 5);
+  EXPECT_EQ(c.as_run["contact"]["tangential"].as<std::string>(), "liggghts_history");
+}
+
+}  // namespace
+}  // namespace demv::testing

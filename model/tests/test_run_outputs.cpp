@@ -1,0 +1,86 @@
+// `demv run` end to end: the output files and their exact columns, 17
+// significant digits, summary.json's keys, and no output at all for bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+std::string first_line(const fs::path& p) {
+  std::ifstream f(p);
+  std::string l;
+  std::getline(f, l);
+  return l;
+}
+
+int demv(const std::string& args) {
+  const std::string cmd = std::string(DEMV_BIN) + " " + args + " > /dev/null 2>&1";
+  return std::system(cmd.c_str());
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("demv_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kCase = std::string(DEMV_SOURCE_DIR) + "/cases/oblique_binary_45.yaml";
+
+TEST(DemvRun, WritesEveryOutputWithTheContractColumns) {
+  const fs::path out = fresh_dir("outputs");
+  ASSERT_EQ(demv("run " + kCase + " --set time.steps=900 --out " + out.string()), 0);
+  EXPECT_EQ(first_line(out / "trajectory.csv"), "step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz");
+  EXPECT_EQ(first_line(out / "energy.csv"),
+            "step,time,ke_trans,ke_rot,pe_grav,pe_normal,pe_tangential,coupling,diss_normal,diss_tangential,"
+            "diss_friction,lost_at_separation,total,residual");
+  EXPECT_EQ(first_line(out / "contacts.csv"), "step,time,i,j,overlap,fn,ftx,fty,ftz,fex,fey,fez,lambda,state");
+  const std::string summary = read(out / "summary.json");
+  for (const char* key : {"\"case\"", "\"model\":\"proposed\"", "\"dt\"", "\"steps\":900", "\"wall_seconds\"",
+                          "\"contacts\"", "\"start_time\"", "\"end_time\"", "\"max_overlap\"", "\"max_normal_force\"",
+                          "\"energy\"", "\"E0\"", "\"max_abs_residual\"", "\"lost_at_separation\"", "\"diss_friction\"",
+                          "\"coupling\"", "\"residual\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  // 17 significant digits: the initial x of particle 1 round-trips
+  const std::string traj = read(out / "trajectory.csv");
+  EXPECT_NE(traj.find("0,0,1,-0.00070810678118654754,"), std::string::npos);
+  // a slip regime name appears among the contact states
+  const std::string contacts = read(out / "contacts.csv");
+  EXPECT_NE(contacts.find(",stick\n"), std::string::npos);
+  EXPECT_NE(contacts.find(",slip_"), std::string::npos);
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+  fs::remove_all(out);
+}
+
+TEST(DemvRun, BadInputWritesNothing) {
+  const fs::path out = fresh_dir("bad");
+  EXPECT_NE(demv("run " + kCase + " --set contact.restitution=2 --out " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(demv("run " + kCase + " --set contact.nonsense=1 --out " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(DemvRun, EnergyOffCompilesTheLedgerOut) {
+  const fs::path out = fresh_dir("noledger");
+  ASSERT_EQ(demv("run " + kCase + " --set output.energy=false --set time.steps=300 --out " + out.string()), 0);
+  EXPECT_FALSE(fs::exists(out / "energy.csv"));
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"energy\":null"), std::string::npos);
+  EXPECT_EQ(summary.find("\"ledger\""), std::string::npos);
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,58 @@
+// test_support.h — runs a case in memory and keeps every step for the checks.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "model/case/case.h"
+#include "model/case/case_to_scene.h"
+#include "model/engine/run_scene.h"
+
+namespace demv::testing {
+
+struct Captured {
+  std::vector<EnergyLedger> ledger;                // every step
+  std::vector<std::vector<ContactSample>> contacts;  // every step
+  std::vector<std::vector<Particle>> particles;    // every step
+  RunResult result;
+  double e0() const { return ledger.front().total(); }
+  double max_abs_residual() const {
+    double m = 0.0;
+    for (const auto& l : ledger) m = std::max(m, std::fabs(l.total() - e0()));
+    return m;
+  }
+};
+
+class CapturingObserver : public StepObserver {
+ public:
+  explicit CapturingObserver(Captured& c) : c_(c) {}
+  void on_step(const StepView& v) override {
+    if (v.ledger) c_.ledger.push_back(*v.ledger);
+    c_.contacts.emplace_back(v.contacts.begin(), v.contacts.end());
+    c_.particles.emplace_back(v.particles.begin(), v.particles.end());
+  }
+
+ private:
+  Captured& c_;
+};
+
+inline Captured run_captured(const Case& c) {
+  Scene s = make_scene(c);
+  Captured out;
+  CapturingObserver obs(out);
+  out.result = run_scene(s, c.contact.model, required_features(s, c.contact.model, true), obs);
+  return out;
+}
+
+inline Case case_from(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  return parse_case(yaml, "<test>", overrides);
+}
+
+inline std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace demv::testing
