@@ -1,0 +1,15 @@
+name: oblique_binary_45_hooke
+description: two glass spheres, linear spring-dashpot (kn = 1e5 N/m, kappa = 2/7), relative speed 1 m/s at 45 degrees
+time: {dt: 1.0e-7, steps: 400}
+materials:
+  glass: {youngs_modulus: 7.0e10, poisson_ratio: 0.25, density: 2500}
+contact:
+  normal: hooke
+  kn: 1.0e5
+  kt_over_kn: 0.2857142857142857
+  tangential: proposed
+  restitution: 0.9
+  friction: 0.3
+particles:
+  - {id: 1, material: glass, radius: 1.0e-3, position: [-7.0810678118654752e-4, 0, -7.0710678118654752e-4], velocity: [0.5, 0, 0]}
+  - {id: 2, material: glass, radius: 1.0e-3, position: [7.0810678118654752e-4, 0, 7.0710678118654752e-4], velocity: [-0.5, 0, 0]}
