@@ -81,3 +81,35 @@ TEST(ProposedEnergy, TangentialPotentialIsTheSpringEnergy) {
 
 }  // namespace
 }  // namespace demv::testing
+
+namespace demv::testing {
+namespace {
+
+// Gravity and a wall: a sphere dropped on a plane, bouncing; the ledger books
+// pe_grav = -m g . x and still closes at second order.
+TEST(GravityDrop, LedgerClosesWithGravityAndAWall) {
+  std::vector<double> residual;
+  for (const int n : {100, 200, 400}) {
+    const double kn = 1.0e4, r = 1.0e-3;
+    const double m = sphere_mass(r, kGlass.density);
+    const double t_c = std::numbers::pi * std::sqrt(m / kn);
+    const double dt = t_c / n;
+    const std::string yaml = "name: drop\ntime: {dt: " + num(dt) + ", duration: 4.0e-2}\ngravity: [0, 0, -9.81]\n" +
+                             "materials:\n" + material_yaml(kGlass) +
+                             "contact: {normal: hooke, kn: 1.0e4, tangential: proposed, restitution: 0.8, "
+                             "friction: 0.4}\nparticles:\n  - {id: 1, material: glass, radius: 1.0e-3, position: "
+                             "[0, 0, 1.02e-3], velocity: [0.05, 0, -0.1], angular_velocity: [0, 30, 0]}\n"
+                             "walls:\n  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: glass}\n";
+    const Captured run = run_captured(case_from(yaml));
+    ASSERT_GE(run.result.episodes.size(), 2u) << "the sphere should bounce more than once";
+    EXPECT_NE(run.ledger.back().pe_grav, run.ledger.front().pe_grav);
+    residual.push_back(run.max_abs_residual() / std::fabs(run.e0() - run.ledger.front().pe_grav));
+  }
+  std::printf("[gravity drop] max|res|/KE0 at t_c/{100,200,400}: %.3e %.3e %.3e\n", residual[0], residual[1],
+              residual[2]);
+  EXPECT_GE(residual[0] / residual[1], 1.8);
+  EXPECT_GE(residual[1] / residual[2], 1.8);
+}
+
+}  // namespace
+}  // namespace demv::testing
