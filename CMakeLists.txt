@@ -50,3 +50,20 @@ target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
 
 enable_testing()
 add_subdirectory(model/tests)
+
+# Python unit tests of the harness and the reference adapters (label `unit`).
+set(DEMV_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, pandas, matplotlib, yaml")
+file(GLOB DEMV_PY_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/tests/test_*.py ${PROJECT_SOURCE_DIR}/reference/tests/test_*.py)
+foreach(f ${DEMV_PY_TESTS})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+  string(REPLACE "/" "." mod ${rel})
+  string(REGEX REPLACE "\\.py$" "" mod ${mod})
+  add_test(NAME python.${mod} COMMAND ${DEMV_PYTHON} -m unittest -v ${mod} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.${mod} PROPERTIES LABELS unit
+    ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+
+# Wrapper so the harness runs as a command.
+file(WRITE ${CMAKE_BINARY_DIR}/bin/harness
+  "#!/bin/sh\nDEMV_BUILD_DIR=\"${CMAKE_BINARY_DIR}\" PYTHONPATH=\"${PROJECT_SOURCE_DIR}\${PYTHONPATH:+:\$PYTHONPATH}\" exec ${DEMV_PYTHON} -m harness \"$@\"\n")
+file(CHMOD ${CMAKE_BINARY_DIR}/bin/harness PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
