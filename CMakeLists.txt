@@ -51,7 +51,8 @@ target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
 enable_testing()
 add_subdirectory(model/tests)
 
-# Python unit tests of the harness and the reference adapters (label `unit`).
+# Python tests: the harness's (label `unit`) and the reference adapters' (label
+# `reference`: they run the reference codes).
 set(DEMV_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, pandas, matplotlib, yaml")
 file(GLOB DEMV_PY_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/tests/test_*.py ${PROJECT_SOURCE_DIR}/reference/tests/test_*.py)
 foreach(f ${DEMV_PY_TESTS})
@@ -59,7 +60,12 @@ foreach(f ${DEMV_PY_TESTS})
   string(REPLACE "/" "." mod ${rel})
   string(REGEX REPLACE "\\.py$" "" mod ${mod})
   add_test(NAME python.${mod} COMMAND ${DEMV_PYTHON} -m unittest -v ${mod} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python.${mod} PROPERTIES LABELS unit
+  if(mod MATCHES "^reference\\.")
+    set(py_label reference)
+  else()
+    set(py_label unit)
+  endif()
+  set_tests_properties(python.${mod} PROPERTIES LABELS ${py_label}
     ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
@@ -67,3 +73,28 @@ endforeach()
 file(WRITE ${CMAKE_BINARY_DIR}/bin/harness
   "#!/bin/sh\nDEMV_BUILD_DIR=\"${CMAKE_BINARY_DIR}\" PYTHONPATH=\"${PROJECT_SOURCE_DIR}\${PYTHONPATH:+:\$PYTHONPATH}\" exec ${DEMV_PYTHON} -m harness \"$@\"\n")
 file(CHMOD ${CMAKE_BINARY_DIR}/bin/harness PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+# Tests the case files declare (harness list-tests): one ctest per case and
+# replica pair (label `reference`); a case file added to cases/ becomes tests
+# with no CMake edit.
+file(GLOB DEMV_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMV_CASES})
+execute_process(
+  COMMAND ${DEMV_PYTHON} -m harness list-tests ${DEMV_CASES}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE DEMV_CASE_TESTS
+  RESULT_VARIABLE DEMV_LIST_RESULT
+  ERROR_VARIABLE DEMV_LIST_ERROR)
+if(NOT DEMV_LIST_RESULT EQUAL 0)
+  message(FATAL_ERROR "harness list-tests failed: ${DEMV_LIST_ERROR}")
+endif()
+string(REPLACE "\n" ";" DEMV_CASE_TEST_LINES "${DEMV_CASE_TESTS}")
+foreach(line ${DEMV_CASE_TEST_LINES})
+  if(line STREQUAL "")
+    continue()
+  endif()
+  string(REPLACE "|" ";" fields "${line}")
+  list(POP_FRONT fields label name case)
+  add_test(NAME ${name} COMMAND ${CMAKE_BINARY_DIR}/bin/harness ${fields} ${case})
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
+endforeach()

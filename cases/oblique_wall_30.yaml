@@ -12,3 +12,7 @@ particles:
   - {id: 1, material: glass, radius: 1.0e-3, position: [0, 0, 1.001e-3], velocity: [0.5, 0, -0.8660254037844386]}
 walls:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: glass}
+oracles:
+  cross_code:
+    tolerance: 1.0e-9
+    replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, lammps:lammps_mindlin_rescale, lammps:lammps_mindlin_force, lammps:lammps_mindlin_rescale_force]

@@ -2,13 +2,15 @@
 import argparse
 import sys
 
-from harness import run_command
+from harness import list_tests_command, replicas_command, run_command
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="harness", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     run_command.register(sub)
+    replicas_command.register(sub)
+    list_tests_command.register(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

@@ -18,7 +18,7 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def run_native(case, overrides, out):
+def run_native(case, overrides, out, quiet=False):
     if not paths.DEMV.exists():
         raise HarnessError(f"native runner {paths.DEMV} not found: build the project first (README.md)")
     cmd = [str(paths.DEMV), "run", str(case), "--out", str(out)]
@@ -27,7 +27,8 @@ def run_native(case, overrides, out):
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         raise HarnessError(proc.stderr.strip() or f"demv exited with {proc.returncode}")
-    print(proc.stdout, end="")
+    if not quiet:
+        print(proc.stdout, end="")
     return 0
 
 

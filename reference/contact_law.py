@@ -35,15 +35,14 @@ class NormalResult:
 
 def normal_law(p, overlap, r_eff, m_eff):
     """Everything of the native normal slot that does not depend on the velocity."""
+    a = math.sqrt(r_eff * overlap)  # hooke too: viscoelastic damping and the _rescale models use it
     if p.normal == "hooke":
-        a = 0.0
         kn = p.kn
         sn = p.kn
         f_elastic = p.kn * overlap
         potential = 0.5 * p.kn * overlap * overlap
         kt = p.kt_factor * p.kn
     else:
-        a = math.sqrt(r_eff * overlap)
         kn = 4.0 / 3.0 * p.youngs_eff * a
         sn = 2.0 * p.youngs_eff * a
         f_elastic = kn * overlap

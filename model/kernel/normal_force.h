@@ -10,7 +10,7 @@
 //   LAMMPS 29Sep2021 pair granular, with its raw coefficient c:
 //             velocity      gamma_n = c
 //             mass_velocity gamma_n = c m*
-//             viscoelastic  gamma_n = c m* a
+//             viscoelastic  gamma_n = c m* a   (a = sqrt(R* delta), also for hooke)
 //             tsuji         gamma_n = alpha(c) sqrt(m* k_n), k_n the secant stiffness F_e/delta,
 //                           alpha(e) = 1.2728 - 4.2783 e + 11.087 e^2 - 22.348 e^3
 //                                      + 27.467 e^4 - 18.022 e^5 + 4.8218 e^6
@@ -60,7 +60,7 @@ struct NormalParameters {
 };
 
 struct NormalResult {
-  double a = 0.0;          // sqrt(R* delta) (hertz), 0 for hooke
+  double a = 0.0;          // contact radius sqrt(R* delta)
   double kn = 0.0;         // secant stiffness F_e / delta
   double sn = 0.0;         // tangent stiffness dF_e / d delta
   double f_elastic = 0.0;  // F_e
@@ -74,6 +74,7 @@ struct NormalResult {
 
 inline NormalResult normal_force(const NormalParameters& p, double overlap, double r_eff, double m_eff, double vn) {
   NormalResult out;
+  out.a = std::sqrt(r_eff * overlap);  // hooke: only for viscoelastic damping and the _rescale models, as LAMMPS
   if (p.law == NormalLaw::hooke) {
     out.kn = p.kn;
     out.sn = p.kn;
@@ -81,7 +82,6 @@ inline NormalResult normal_force(const NormalParameters& p, double overlap, doub
     out.potential = 0.5 * p.kn * overlap * overlap;
     out.kt = p.kt_factor * p.kn;
   } else {
-    out.a = std::sqrt(r_eff * overlap);
     out.kn = 4.0 / 3.0 * p.youngs_eff * out.a;
     out.sn = 2.0 * p.youngs_eff * out.a;
     out.f_elastic = out.kn * overlap;

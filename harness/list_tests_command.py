@@ -1,0 +1,20 @@
+"""`harness list-tests CASE.yaml ...`: the ctest entries the cases declare, one a
+line, `LABEL|NAME|CASE|ARGS...` (read by CMakeLists.txt at configure time)."""
+from pathlib import Path
+
+from harness.oracles import load_oracles
+
+
+def register(sub):
+    p = sub.add_parser("list-tests", help="ctest entries of the cases (for CMake)")
+    p.add_argument("cases", nargs="+", type=Path)
+    p.set_defaults(func=run)
+
+
+def run(args):
+    for case in sorted(args.cases):
+        o = load_oracles(case)
+        for rep in o.replicas:
+            name = f"reference.{case.stem}.{rep.code}.{rep.model}"
+            print(f"reference|{name}|{case.resolve()}|replicas|--check|--pair|{rep.label}")
+    return 0

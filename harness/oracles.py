@@ -1,0 +1,94 @@
+"""What a case is checked against: its `oracles` section (cases/README.md).
+
+    oracles:
+      analytical: [hertz_normal_impact | linear_normal_impact | rigid_body_sliding, ...]
+      analytical_tolerance: 0.005          # relative, default per oracle
+      energy_closure: {models: [proposed], max_residual: 1.0e-4}
+      cross_code:
+        tolerance: 1.0e-9                  # replica vs reference code, x, v, w
+        replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, ...]
+
+`demv` does not read this section; the harness reads it straight from the
+file and rejects unknown keys, naming the file and the field.
+"""
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from harness.run_command import HarnessError
+
+ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding")
+REFERENCE_CODES = ("liggghts", "lammps")
+DEFAULT_REPLICA_TOLERANCE = 1e-9
+ORACLE_KEYS = ("analytical", "analytical_tolerance", "energy_closure", "cross_code")
+
+
+@dataclass
+class Replica:
+    code: str
+    model: str
+
+    @property
+    def label(self):
+        return f"{self.code}:{self.model}"
+
+
+@dataclass
+class Oracles:
+    analytical: list = field(default_factory=list)
+    analytical_tolerance: float = None
+    energy_models: list = field(default_factory=list)
+    max_residual: float = None
+    replicas: list = field(default_factory=list)
+    replica_tolerance: float = DEFAULT_REPLICA_TOLERANCE
+
+
+def _fail(path, fld, problem):
+    raise HarnessError(f"{path}: field 'oracles.{fld}': {problem}")
+
+
+def _check_keys(path, where, d, allowed):
+    if not isinstance(d, dict):
+        _fail(path, where, f"must be a mapping with keys {', '.join(allowed)}")
+    for k in d:
+        if k not in allowed:
+            _fail(path, f"{where}.{k}" if where else k, f"unknown field (valid: {', '.join(allowed)})")
+
+
+def load_oracles(path) -> Oracles:
+    path = Path(path)
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as e:
+        raise HarnessError(f"{path}: malformed YAML: {e}")
+    raw = (doc or {}).get("oracles") or {}
+    o = Oracles()
+    if not raw:
+        return o
+    _check_keys(path, "", raw, ORACLE_KEYS)
+    for name in raw.get("analytical") or []:
+        if name not in ANALYTICAL:
+            _fail(path, "analytical", f"unknown oracle '{name}' (valid: {', '.join(ANALYTICAL)})")
+        o.analytical.append(name)
+    if raw.get("analytical_tolerance") is not None:
+        o.analytical_tolerance = float(raw["analytical_tolerance"])
+    ec = raw.get("energy_closure")
+    if ec:
+        _check_keys(path, "energy_closure", ec, ("models", "max_residual"))
+        o.energy_models = list(ec.get("models") or [])
+        o.max_residual = float(ec["max_residual"]) if ec.get("max_residual") is not None else None
+    cc = raw.get("cross_code")
+    if cc:
+        _check_keys(path, "cross_code", cc, ("tolerance", "replicas"))
+        if cc.get("tolerance") is not None:
+            o.replica_tolerance = float(cc["tolerance"])
+            if not o.replica_tolerance > 0:
+                _fail(path, "cross_code.tolerance", "must be in (0, inf)")
+        for item in cc.get("replicas") or []:
+            code, _, model = str(item).partition(":")
+            if code not in REFERENCE_CODES or not model:
+                _fail(path, "cross_code.replicas", f"'{item}' is not CODE:MODEL with CODE one of "
+                                                   f"{', '.join(REFERENCE_CODES)}")
+            o.replicas.append(Replica(code, model))
+    return o

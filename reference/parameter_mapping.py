@@ -1,0 +1,477 @@
+"""The ONE place where a case's physics becomes each reference code's input.
+
+Every number written into a LIGGGHTS or LAMMPS input comes from here, with the
+formula behind it. The target is always the native law (contact_law.py, i.e.
+model/kernel/normal_force.h): the mapping is right when the code computes the
+same forces as the native replica of it, and the converter checks that on
+every step. What a code's input means is taken from its installed sources
+(LIGGGHTS 3.8.0 headers in /usr/include/liggghts, LAMMPS 29Sep2021 update 2
+src/GRANULAR) and was measured where the name says something else (README.md).
+
+LIGGGHTS 3.8.0 (`pair_style gran`, `fix wall/gran ... primitive`)
+-----------------------------------------------------------------
+Only `tangential history` (native liggghts_history) is offered.
+* hertz + damping liggghts -> `model hertz` (normal_model_hertz.h):
+    youngsModulus, poissonsRatio per atom type (E*, G* are mixed by LIGGGHTS
+    with the native formulas), coefficientRestitution e per type pair
+    (betaeff = ln e / sqrt(ln^2 e + pi^2)), coefficientFriction mu;
+    k_n = 4/3 E* a, k_t = 8 G* a, gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*),
+    gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*) = sqrt(k_t/S_n) gamma_n.
+    kt_over_kn must be 1 and tangential_damping_ratio absent (or 0:
+    `tangential_damping off`): the model has no other knob.
+* hertz + damping viscoelastic -> `model hertz/stiffness`
+    (normal_model_hertz_stiffness.h: k_n = a kn, k_t = a kt, gamma_n = a m* gamman,
+    gamma_t = a m* gammat): kn = 4/3 E*, kt = kappa 8 G*, gamman = c, gammat = r_t c.
+* hooke -> `model hooke/stiffness absolute_damping on`
+    (normal_model_hooke_stiffness.h: k_n = kn, k_t = kt, gamma_n = gamman_abs,
+    gamma_t = gammat_abs, all per type pair): kn = k_n, kt = kappa k_n,
+    gamman_abs = -2 beta sqrt(m* k_n) (liggghts), c (velocity), c m* (mass_velocity),
+    alpha(c) sqrt(m* k_n) (tsuji); gammat_abs = r_t gamman_abs,
+    r_t = tangential_damping_ratio or sqrt(k_t/k_n). Because gamma depends on
+    m*, atom types are made per (material, mass), so that every type pair has
+    exactly one m*; walls get types of their own (m* = m_i).
+    `model hooke` is not used: its k_n = 16/15 sqrt(R*) E* (15 m* V^2 /
+    (16 sqrt(R*) E*))^(1/5) depends on R* and m*, and its k_t = k_n or
+    0.285714286 k_n with gamma_t = gamma_n, so it cannot give a case's k_n and
+    kappa for every pair.
+* `limitForce on` when limit_force; `tangential_damping on|off`.
+
+LAMMPS 29Sep2021 (`pair_style granular`, `fix wall/gran granular`)
+------------------------------------------------------------------
+* normal hertz -> `hertz/material E' damp nu'`: LAMMPS stores 4/3 E'/(2(1-nu'^2))
+  for the pair; E', nu' are the material's own (same material) or chosen so that
+  the stored value equals the native E* exactly (two materials).
+  normal hooke -> `hooke kn damp`.
+* damping liggghts -> `damping tsuji` with the input e' solving
+  alpha(e') = sqrt(5) |beta| (hertz: tsuji gamma = alpha sqrt(m* 4/3 E* a) and
+  the native -2 sqrt(5/6) beta sqrt(2 E* a m*) give alpha = -sqrt(5) beta) or
+  alpha(e') = 2 |beta| (hooke: gamma = alpha sqrt(m* k_n) vs -2 beta sqrt(m* k_n)),
+  alpha(e) = 1.2728 - 4.2783 e + 11.087 e^2 - 22.348 e^3 + 27.467 e^4 - 18.022 e^5
+  + 4.8218 e^6 as LAMMPS evaluates it. e' is not a restitution coefficient.
+  damping tsuji|viscoelastic|mass_velocity|velocity: the case's coefficient as is.
+* tangential: lammps_linear_history -> `linear_history kt xgammat mu`, kt = kappa k_n
+  (hooke only: LAMMPS' kt is constant); lammps_mindlin[_rescale][_force] ->
+  `mindlin|mindlin_rescale|mindlin/force|mindlin_rescale/force kt xgammat mu` with
+  the explicit kt = kappa 8 G* (LAMMPS multiplies it by a; hertz only), not NULL, so
+  that the wall (whose NULL means something else) and kappa work alike;
+  none -> `linear_nohistory 0 0`.
+  xgammat multiplies the normal damping prefactor: xgammat = r_t =
+  tangential_damping_ratio or sqrt(k_t/S_n) (hertz sqrt(8 kappa G* / (2 E*)),
+  hooke sqrt(kappa)).
+* `limit_damping` when limit_force.
+* walls: fix wall/gran granular stores 1.333333333333333 E'/(2(1-nu')) (1-nu, not
+  1-nu^2, and a truncated 4/3) for hertz/material: E', nu' are chosen so that
+  the stored value equals 4/3 E* of the particle-wall pair exactly. Its tsuji
+  polynomial uses pow(): e' is solved with that form. One fix per (wall,
+  particle material), on a group of the particles of that material.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
+
+from harness.run_command import HarnessError
+
+from .contact_law import effective_mass
+
+LIGGGHTS_TANGENTIAL = {"liggghts_history": "history"}
+LAMMPS_TANGENTIAL = {
+    "lammps_linear_history": "linear_history",
+    "lammps_mindlin": "mindlin",
+    "lammps_mindlin_rescale": "mindlin_rescale",
+    "lammps_mindlin_force": "mindlin/force",
+    "lammps_mindlin_rescale_force": "mindlin_rescale/force",
+    "none": "linear_nohistory",
+}
+# LAMMPS fix_wall_gran.cpp: #define FOURTHIRDS 1.333333333333333
+LAMMPS_WALL_FOURTHIRDS = 1.333333333333333
+
+
+def num(x: float) -> str:
+    """A float as input text that reads back to the same double."""
+    return repr(float(x))
+
+
+# ---- LAMMPS' tsuji polynomial, both forms ------------------------------------------
+
+
+def lammps_pair_tsuji_alpha(cor: float) -> float:
+    """pair_granular.cpp coeff(): square, cube and MathSpecial::powint, left to right."""
+    c2 = cor * cor
+    c4 = c2 * c2
+    return (1.2728 - 4.2783 * cor + 11.087 * c2 - 22.348 * (c2 * cor) + 27.467 * c4
+            - 18.022 * (cor * c4) + 4.8218 * (c2 * c4))
+
+
+def lammps_wall_tsuji_alpha(cor: float) -> float:
+    """fix_wall_gran.cpp init(): the same polynomial with pow()."""
+    return (1.2728 - 4.2783 * cor + 11.087 * cor ** 2 - 22.348 * cor ** 3 + 27.467 * cor ** 4
+            - 18.022 * cor ** 5 + 4.8218 * cor ** 6)
+
+
+# alpha is strictly decreasing on (-inf, 1.119]; its minimum there is -0.0324.
+_TSUJI_HI = 1.119
+
+
+def tsuji_input_for(alpha_target: float, alpha=lammps_pair_tsuji_alpha) -> float:
+    """The tsuji input e' with alpha(e') closest to alpha_target (bisection, then ulp steps)."""
+    lo, hi = -2.0, _TSUJI_HI
+    if not (alpha(hi) <= alpha_target <= alpha(lo)):
+        raise HarnessError(f"LAMMPS damping tsuji cannot give the damping factor {alpha_target!r} "
+                           f"(its polynomial spans {alpha(hi)!r} .. {alpha(lo)!r} for inputs {lo} .. {hi})")
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        if alpha(mid) > alpha_target:
+            lo = mid
+        else:
+            hi = mid
+    best = min((lo, hi), key=lambda c: abs(alpha(c) - alpha_target))
+    for _ in range(64):  # walk ulps while it gets closer
+        improved = False
+        for c in (math.nextafter(best, -math.inf), math.nextafter(best, math.inf)):
+            if abs(alpha(c) - alpha_target) < abs(alpha(best) - alpha_target):
+                best, improved = c, True
+        if not improved:
+            break
+    return best
+
+
+# ---- LAMMPS material constants that give the native E* exactly -----------------------
+
+
+def lammps_mix_e(e1, nu1, e2, nu2):
+    """pair_granular.cpp mix_stiffnessE."""
+    return 1 / ((1 - nu1 * nu1) / e1 + (1 - nu2 * nu2) / e2)
+
+
+def _ulp_search(start: float, value_of, target: float, span: int = 64) -> Tuple[float, float]:
+    """The double near `start` whose value_of is closest to target (exact if one exists)."""
+    best = start
+    best_err = abs(value_of(start) - target)
+    for direction in (-math.inf, math.inf):
+        x = start
+        for _ in range(span):
+            x = math.nextafter(x, direction)
+            err = abs(value_of(x) - target)
+            if err < best_err:
+                best, best_err = x, err
+            if best_err == 0.0:
+                return best, 0.0
+    return best, best_err
+
+
+def lammps_pair_material(e_star: float, mats) -> Tuple[float, float, str]:
+    """(E', nu') for `hertz/material` of a type pair so that mix_stiffnessE(E',E',nu',nu') == E*."""
+    a, b = mats
+    if a.youngs_modulus == b.youngs_modulus and a.poisson_ratio == b.poisson_ratio:
+        e, nu = a.youngs_modulus, a.poisson_ratio
+        if lammps_mix_e(e, nu, e, nu) == e_star:
+            return e, nu, "the material's own E, nu"
+    nu = a.poisson_ratio
+    start = e_star * 2.0 * (1.0 - nu * nu)
+    e, err = _ulp_search(start, lambda x: lammps_mix_e(x, nu, x, nu), e_star)
+    return e, nu, ("E' = 2 (1 - nu'^2) E*, nu' = nu of the first material"
+                   + ("" if err == 0.0 else f" (closest double: |E*' - E*| = {err!r})"))
+
+
+def lammps_wall_kn_coefficient(e, nu):
+    """fix_wall_gran.cpp: normal_coeffs[0] = Emod/(2*(1-poiss))*FOURTHIRDS."""
+    return e / (2 * (1 - nu)) * LAMMPS_WALL_FOURTHIRDS
+
+
+def lammps_wall_material(kn_coefficient: float) -> Tuple[float, float, str]:
+    """(E', nu') for the wall's `hertz/material` so that it stores exactly kn_coefficient (= 4/3 E*)."""
+    best = None
+    for nu in (0.0, 0.25, 0.3, 0.2, 0.1, 0.35, 0.4, 0.15, 0.05, 0.45):
+        start = kn_coefficient * 2.0 * (1.0 - nu) / LAMMPS_WALL_FOURTHIRDS
+        e, err = _ulp_search(start, lambda x: lammps_wall_kn_coefficient(x, nu), kn_coefficient)
+        if best is None or err < best[2]:
+            best = (e, nu, err)
+        if err == 0.0:
+            break
+    e, nu, err = best
+    return e, nu, ("E' = 2 (1 - nu') (4/3 E*) / 1.333333333333333"
+                   + ("" if err == 0.0 else f" (closest double: error {err!r})"))
+
+
+# ---- per-code results ------------------------------------------------------------
+
+
+@dataclass
+class MappingNote:
+    quantity: str
+    value: str
+    formula: str
+
+
+@dataclass
+class LiggghtsType:
+    index: int  # 1-based atom type
+    material: int
+    mass: Optional[float]  # None: a wall's type
+    wall: bool
+
+
+@dataclass
+class LiggghtsMapping:
+    model: str  # hertz | hertz/stiffness | hooke/stiffness
+    settings: List[str]  # e.g. ["tangential_damping", "on"]
+    types: List[LiggghtsType]
+    particle_type: List[int]
+    wall_type: List[int]
+    per_type: Dict[str, List[float]]
+    per_type_pair: Dict[str, List[List[float]]]
+    hard_particles: bool
+    notes: List[MappingNote] = field(default_factory=list)
+
+
+@dataclass
+class LammpsWallFix:
+    wall: int
+    material: int  # the particle material its group holds
+    model: str  # the model keywords of `fix wall/gran granular`
+
+
+@dataclass
+class LammpsMapping:
+    particle_type: List[int]  # atom type = material index + 1
+    ntypes: int
+    pair_coeffs: Dict[Tuple[int, int], str]
+    wall_fixes: List[LammpsWallFix]
+    notes: List[MappingNote] = field(default_factory=list)
+
+
+# ---- LIGGGHTS --------------------------------------------------------------------
+
+
+def _ratio(p) -> Optional[float]:
+    """r_t = gamma_t / gamma_n as the native law takes it, when it is a constant."""
+    if p.tangential_damping_ratio is not None:
+        return p.tangential_damping_ratio
+    if p.normal == "hooke":
+        return math.sqrt(p.kt_factor * p.kn / p.kn)
+    return math.sqrt(p.kt_factor * 8.0 * p.shear_eff / (2.0 * p.youngs_eff))
+
+
+def liggghts_mapping(case) -> LiggghtsMapping:
+    if case.tangential not in LIGGGHTS_TANGENTIAL:
+        raise HarnessError(f"LIGGGHTS runs only contact.tangential=liggghts_history (its `tangential history`); "
+                           f"the case has '{case.tangential}': run it with --code lammps or native")
+    pairs = [case.pair(a, b) for a in range(len(case.materials)) for b in range(len(case.materials))]
+    normal = pairs[0].normal
+    damping = pairs[0].damping
+    notes = []
+    if normal == "hertz" and damping == "liggghts":
+        model = "hertz"
+        for p in pairs:
+            if p.kt_factor != 1.0:
+                raise HarnessError("LIGGGHTS model hertz has k_t = 8 G* a: contact.kt_over_kn must be 1 "
+                                   f"(the case has {p.kt_factor!r})")
+            if p.tangential_damping_ratio not in (None, 0.0):
+                raise HarnessError("LIGGGHTS model hertz has gamma_t = sqrt(k_t/S_n) gamma_n: contact."
+                                   "tangential_damping_ratio must be absent or 0 (tangential_damping off)")
+        tangential_damping = pairs[0].tangential_damping_ratio != 0.0
+    elif normal == "hertz" and damping == "viscoelastic":
+        model = "hertz/stiffness"
+        tangential_damping = True
+    elif normal == "hertz":
+        raise HarnessError(f"LIGGGHTS has no hertz model with damping '{damping}' (available: liggghts, "
+                           "viscoelastic); use --code lammps")
+    elif damping == "viscoelastic":
+        raise HarnessError("LIGGGHTS hooke/stiffness cannot give the viscoelastic damping gamma = c m* a "
+                           "(a varies with the overlap); use --code lammps")
+    else:
+        model = "hooke/stiffness"
+        tangential_damping = True
+
+    # atom types: hooke/stiffness needs one m* per type pair -> (material, mass); else per material
+    types: List[LiggghtsType] = []
+    particle_type = []
+    key_to_type = {}
+    for p in case.particles:
+        key = (p.material, p.mass if model == "hooke/stiffness" else None)
+        if key not in key_to_type:
+            types.append(LiggghtsType(len(types) + 1, p.material, key[1], False))
+            key_to_type[key] = types[-1].index
+        particle_type.append(key_to_type[key])
+    wall_type = []
+    wall_key = {}
+    for w in case.walls:
+        if w.material not in wall_key:
+            types.append(LiggghtsType(len(types) + 1, w.material, None, True))
+            wall_key[w.material] = types[-1].index
+        wall_type.append(wall_key[w.material])
+    nt = len(types)
+
+    per_type = {
+        "youngsModulus": [case.materials[t.material].youngs_modulus for t in types],
+        "poissonsRatio": [case.materials[t.material].poisson_ratio for t in types],
+    }
+    matrix = lambda: [[0.0] * nt for _ in range(nt)]  # noqa: E731
+    ptp = {"coefficientFriction": matrix()}
+    if model == "hertz":
+        ptp["coefficientRestitution"] = matrix()
+    elif model == "hertz/stiffness":
+        for k in ("kn", "kt", "gamman", "gammat"):
+            ptp[k] = matrix()
+    else:
+        for k in ("kn", "kt", "gamman_abs", "gammat_abs"):
+            ptp[k] = matrix()
+    # mass of a type pair's m*: particle-particle m_a m_b/(m_a+m_b); particle-wall m_a
+    for ta in types:
+        for tb in types:
+            i, j = ta.index - 1, tb.index - 1
+            p = case.pair(ta.material, tb.material)
+            ptp["coefficientFriction"][i][j] = case.friction
+            if model == "hertz":
+                ptp["coefficientRestitution"][i][j] = case.restitution
+            elif model == "hertz/stiffness":
+                ptp["kn"][i][j] = 4.0 / 3.0 * p.youngs_eff
+                ptp["kt"][i][j] = p.kt_factor * 8.0 * p.shear_eff
+                ptp["gamman"][i][j] = p.damping_coefficient
+                ptp["gammat"][i][j] = _ratio(p) * p.damping_coefficient
+            else:
+                if ta.wall and tb.wall:
+                    m_eff = 1.0  # never used: walls do not touch walls
+                elif ta.wall or tb.wall:
+                    m_eff = tb.mass if ta.wall else ta.mass
+                else:
+                    m_eff = effective_mass(ta.mass, tb.mass)
+                kn = p.kn
+                kt = p.kt_factor * p.kn
+                if p.damping == "liggghts":
+                    gn = -2.0 * p.beta * math.sqrt(m_eff * kn)
+                elif p.damping == "velocity":
+                    gn = p.damping_coefficient
+                elif p.damping == "mass_velocity":
+                    gn = p.damping_coefficient * m_eff
+                elif p.damping == "tsuji":
+                    gn = p.damping_coefficient * math.sqrt(m_eff * kn)
+                else:
+                    raise HarnessError(f"damping '{p.damping}' is not available with LIGGGHTS hooke/stiffness")
+                ratio = p.tangential_damping_ratio if p.tangential_damping_ratio is not None else math.sqrt(kt / kn)
+                ptp["kn"][i][j] = kn
+                ptp["kt"][i][j] = kt
+                ptp["gamman_abs"][i][j] = gn
+                ptp["gammat_abs"][i][j] = ratio * gn
+
+    settings = [("tangential_damping", "on" if tangential_damping else "off")]
+    if model == "hooke/stiffness":
+        settings.append(("absolute_damping", "on"))
+    settings.append(("limitForce", "on" if pairs[0].limit_force else "off"))
+
+    p0 = pairs[0]
+    if model == "hertz":
+        notes += [
+            MappingNote("model", "hertz tangential history", "normal_model_hertz.h"),
+            MappingNote("youngsModulus, poissonsRatio", "per type: the material's E, nu",
+                        "Yeff = 1/((1-nu_i^2)/E_i + (1-nu_j^2)/E_j), Geff = 1/(2(2-nu_i)(1+nu_i)/E_i + ...)"),
+            MappingNote("coefficientRestitution", num(case.restitution),
+                        "betaeff = ln e / sqrt(ln^2 e + pi^2); gamma_n = -2 sqrt(5/6) betaeff sqrt(2 Yeff a m*)"),
+        ]
+    elif model == "hertz/stiffness":
+        notes += [
+            MappingNote("kn", "4/3 E* per type pair", "hertz/stiffness: k_n = a kn"),
+            MappingNote("kt", "kappa 8 G* per type pair", "k_t = a kt"),
+            MappingNote("gamman", num(p0.damping_coefficient), "gamma_n = a m* gamman = c m* a (viscoelastic)"),
+            MappingNote("gammat", "r_t c", "gamma_t = a m* gammat"),
+        ]
+    else:
+        notes += [
+            MappingNote("kn", num(p0.kn), "hooke/stiffness: k_n = kn"),
+            MappingNote("kt", num(p0.kt_factor * p0.kn), "k_t = kappa k_n"),
+            MappingNote("gamman_abs", "per type pair", {
+                "liggghts": "-2 beta sqrt(m* k_n)", "velocity": "c", "mass_velocity": "c m*",
+                "tsuji": "alpha(c) sqrt(m* k_n)"}.get(p0.damping, "?") + ", absolute_damping on"),
+            MappingNote("gammat_abs", "per type pair", "r_t gamman_abs, r_t = tangential_damping_ratio or sqrt(kt/kn)"),
+            MappingNote("atom types", f"{nt}", "one per (material, mass) and per wall material: one m* per type pair"),
+        ]
+    notes.append(MappingNote("coefficientFriction", num(case.friction), "F_lim = mu |F_n| (total normal force)"))
+    return LiggghtsMapping(model, settings, types, particle_type, wall_type, per_type, ptp,
+                           hard_particles=any(m.youngs_modulus > 1e9 for m in case.materials), notes=notes)
+
+
+# ---- LAMMPS ----------------------------------------------------------------------
+
+
+def _lammps_damping(case, p, wall: bool):
+    """(keyword, coefficient, note) of the normal damping."""
+    alpha = lammps_wall_tsuji_alpha if wall else lammps_pair_tsuji_alpha
+    if p.damping == "liggghts":
+        target = -math.sqrt(5.0) * p.beta if p.normal == "hertz" else -2.0 * p.beta
+        cor = tsuji_input_for(target, alpha)
+        formula = ("alpha(e') = -sqrt(5) beta" if p.normal == "hertz" else "alpha(e') = -2 beta") + \
+            f" = {target!r} (alpha(e') = {alpha(cor)!r})"
+        return "tsuji", cor, formula
+    if p.damping == "tsuji":
+        c = case.damping_coefficient_input
+        return "tsuji", c, "the case's coefficient (LAMMPS applies alpha itself)"
+    return p.damping, p.damping_coefficient, "the case's coefficient"
+
+
+def _lammps_model(case, p, mats, wall: bool) -> Tuple[str, List[MappingNote]]:
+    notes = []
+    where = "wall" if wall else "pair"
+    damping, coefficient, dnote = _lammps_damping(case, p, wall)
+    if p.normal == "hertz":
+        if wall:
+            e, nu, how = lammps_wall_material(4.0 / 3.0 * p.youngs_eff)
+        else:
+            e, nu, how = lammps_pair_material(p.youngs_eff, mats)
+        normal = f"hertz/material {num(e)} {num(coefficient)} {num(nu)}"
+        notes.append(MappingNote(f"{where} hertz/material E', nu'", f"{num(e)}, {num(nu)}", how))
+    else:
+        normal = f"hooke {num(p.kn)} {num(coefficient)}"
+        notes.append(MappingNote(f"{where} hooke kn", num(p.kn), "k_n"))
+    notes.append(MappingNote(f"{where} damping {damping}", num(coefficient), dnote))
+    model = LAMMPS_TANGENTIAL.get(case.tangential)
+    if model is None:
+        raise HarnessError(f"LAMMPS has no counterpart of contact.tangential='{case.tangential}' "
+                           f"(available: {', '.join(LAMMPS_TANGENTIAL)}); run it with --code native"
+                           + (" or --code liggghts" if case.tangential == "liggghts_history" else ""))
+    if model == "linear_nohistory":
+        tangential = "linear_nohistory 0.0 0.0"
+    else:
+        xgt = _ratio(p)
+        if model == "linear_history":
+            if p.normal != "hooke":
+                raise HarnessError("LAMMPS linear_history has a constant k_t: it reproduces the native "
+                                   "lammps_linear_history only with normal: hooke (k_t = kappa k_n)")
+            kt = p.kt_factor * p.kn
+            ktnote = "kt = kappa k_n"
+        else:
+            if p.normal != "hertz":
+                raise HarnessError(f"LAMMPS {model} has k_t = kt a (a = sqrt(R* delta)): it reproduces the native "
+                                   f"{case.tangential} only with normal: hertz")
+            kt = p.kt_factor * 8.0 * p.shear_eff
+            ktnote = "kt = kappa 8 G* (LAMMPS: k_t = kt a)"
+        tangential = f"{model} {num(kt)} {num(xgt)} {num(case.friction)}"
+        notes.append(MappingNote(f"{where} tangential {model} kt", num(kt), ktnote))
+        notes.append(MappingNote(f"{where} xgammat", num(xgt),
+                                 "tangential_damping_ratio" if p.tangential_damping_ratio is not None
+                                 else ("sqrt(kappa 8 G* / (2 E*))" if p.normal == "hertz" else "sqrt(kappa)")))
+    text = f"{normal} damping {damping} tangential {tangential}"
+    if p.limit_force:
+        text += " limit_damping"
+    return text, notes
+
+
+def lammps_mapping(case) -> LammpsMapping:
+    nt = len(case.materials)
+    pair_coeffs = {}
+    notes = []
+    for a in range(nt):
+        for b in range(a, nt):
+            text, n = _lammps_model(case, case.pair(a, b), (case.materials[a], case.materials[b]), wall=False)
+            pair_coeffs[(a + 1, b + 1)] = text
+            notes += [MappingNote(f"types {a + 1} {b + 1}: " + x.quantity, x.value, x.formula) for x in n]
+    wall_fixes = []
+    used = sorted({p.material for p in case.particles})
+    for w in case.walls:
+        for m in used:
+            p = case.pair(m, w.material)
+            text, n = _lammps_model(case, p, (case.materials[m], case.materials[w.material]), wall=True)
+            wall_fixes.append(LammpsWallFix(w.index, m, text))
+            notes += [MappingNote(f"wall {w.index} / material {m}: " + x.quantity, x.value, x.formula) for x in n]
+    return LammpsMapping([p.material + 1 for p in case.particles], nt, pair_coeffs, wall_fixes, notes)

@@ -1,0 +1,70 @@
+"""A reference code that is missing, crashes, or writes a dump that cannot be
+read gives a clear error, with the tail of its log."""
+import os
+import stat
+import tempfile
+import unittest
+from pathlib import Path
+
+from harness import paths
+from harness.run_command import HarnessError
+from reference import run_reference
+
+CASE = paths.CASES / "oblique_binary_45.yaml"
+
+
+def fake_binary(directory, body):
+    p = Path(directory) / "fake_code"
+    p.write_text("#!/bin/sh\n" + body)
+    p.chmod(p.stat().st_mode | stat.S_IEXEC)
+    return str(p)
+
+
+class CodeFailures(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = Path(self.tmp.name) / "out"
+        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN")}
+
+    def tearDown(self):
+        for k, v in self.saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+        self.tmp.cleanup()
+
+    def test_missing_binary_names_it(self):
+        os.environ["LIGGGHTS_BIN"] = "/nonexistent/liggghts"
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "liggghts", ["contact.tangential=liggghts_history"], self.out, quiet=True)
+        msg = str(ctx.exception)
+        self.assertIn("binary missing", msg)
+        self.assertIn("/nonexistent/liggghts", msg)
+        self.assertFalse((self.out / "summary.json").exists())
+
+    def test_crash_reports_status_and_log_tail(self):
+        os.environ["LAMMPS_BIN"] = fake_binary(self.tmp.name, "echo 'LAMMPS (fake)' > log.txt\n"
+                                                              "echo 'ERROR: simulated failure at step 3' >> log.txt\n"
+                                                              "exit 3\n")
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "lammps", ["contact.tangential=lammps_mindlin"], self.out, quiet=True)
+        msg = str(ctx.exception)
+        self.assertIn("exited with status 3", msg)
+        self.assertIn("ERROR: simulated failure at step 3", msg)
+        self.assertFalse((self.out / "trajectory.csv").exists())
+
+    def test_unreadable_dump_names_the_file(self):
+        os.environ["LIGGGHTS_BIN"] = fake_binary(self.tmp.name, "echo 'LIGGGHTS (fake)' > log.txt\n"
+                                                                "echo 'ITEM: TIMESTEP' > atoms.dump\n"
+                                                                "echo 'not a number' >> atoms.dump\n"
+                                                                "exit 0\n")
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "liggghts", ["contact.tangential=liggghts_history"], self.out, quiet=True)
+        msg = str(ctx.exception)
+        self.assertIn("atoms.dump", msg)
+        self.assertFalse((self.out / "trajectory.csv").exists())
+
+
+if __name__ == "__main__":
+    unittest.main()
