@@ -2,7 +2,7 @@
 import argparse
 import sys
 
-from harness import list_tests_command, replicas_command, run_command
+from harness import baseline_command, list_tests_command, replicas_command, run_command, verify_command
 
 
 def main(argv=None):
@@ -11,6 +11,8 @@ def main(argv=None):
     run_command.register(sub)
     replicas_command.register(sub)
     list_tests_command.register(sub)
+    verify_command.register(sub)
+    baseline_command.register(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

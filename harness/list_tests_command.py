@@ -14,6 +14,7 @@ def register(sub):
 def run(args):
     for case in sorted(args.cases):
         o = load_oracles(case)
+        print(f"verification|verification.{case.stem}|{case.resolve()}|verify")
         for rep in o.replicas:
             name = f"reference.{case.stem}.{rep.code}.{rep.model}"
             print(f"reference|{name}|{case.resolve()}|replicas|--check|--pair|{rep.label}")

@@ -1,0 +1,74 @@
+"""Baselines: the verified numbers of each case, stored in the repository
+(cases/baselines/CASE.json), stamped with the code versions and the tolerance.
+
+A baseline is written only by `harness baseline --update`, never by a test.
+A number moves when relative_error(new, old, floor=FLOOR) > TOLERANCE; the
+numbers are dimensionless (harness/numbers.py), so one floor fits them all.
+"""
+import datetime
+import json
+import subprocess
+from pathlib import Path
+
+from harness import paths
+from harness.comparator import relative_error
+
+BASELINES = paths.CASES / "baselines"
+#: runs are deterministic on one build: a verified number may move by this much
+TOLERANCE = 1e-8
+#: numbers below this magnitude count as zero (all numbers are dimensionless)
+FLOOR = 1e-12
+
+
+def baseline_path(case):
+    return BASELINES / f"{Path(case).stem}.json"
+
+
+def _git_commit():
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=paths.REPO, capture_output=True,
+                              text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def stamp(runs):
+    versions = {}
+    for r in runs.values():
+        if not isinstance(r, str) and r.summary.get("code"):
+            versions[r.summary["code"]] = r.summary.get("code_version", "unknown")
+    return {"demv_commit": _git_commit(), "codes": versions,
+            "generated": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+
+
+def write(case, numbers, runs):
+    BASELINES.mkdir(parents=True, exist_ok=True)
+    doc = {"case": Path(case).stem, "stamp": stamp(runs), "tolerance": TOLERANCE, "floor": FLOOR,
+           "regenerate": f"build/bin/harness baseline --update cases/{Path(case).name}",
+           "numbers": dict(sorted(numbers.items()))}
+    baseline_path(case).write_text(json.dumps(doc, indent=1) + "\n")
+    return baseline_path(case)
+
+
+def load(case):
+    p = baseline_path(case)
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def moved(case, numbers, baseline):
+    """Messages for every number that moved beyond its tolerance, or vanished."""
+    out = []
+    tol = float(baseline.get("tolerance", TOLERANCE))
+    floor = float(baseline.get("floor", FLOOR))
+    regen = baseline.get("regenerate", f"build/bin/harness baseline --update cases/{Path(case).name}")
+    for key, old in baseline["numbers"].items():
+        if key not in numbers:
+            out.append(f"{key}: in the baseline ({old:.12g}) but not computed now (a run failed or vanished); "
+                       f"if intended, regenerate with `{regen}`")
+            continue
+        new = numbers[key]
+        err = float(relative_error(new, old, scale=max(abs(new), abs(old)), floor=floor))
+        if err > tol:
+            out.append(f"{key}: {new:.12g}, baseline {old:.12g}: moved by {new - old:+.3e} (relative {err:.3e} > "
+                       f"tolerance {tol:.1e}); if the change is intended, regenerate with `{regen}`")
+    return out

@@ -1,0 +1,59 @@
+"""Which runs a case gets, and running them.
+
+A plan is a list of RunSpec: the native models asked for, and each reference
+code with the models it has for the case's normal law (LIGGGHTS:
+liggghts_history; LAMMPS: lammps_linear_history with hooke, the lammps_mindlin
+family with hertz; reference/README.md). A run that fails is kept as its error
+message, so the other codes' results survive.
+"""
+import sys
+from pathlib import Path
+
+from harness.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
+from harness.run_command import HarnessError
+from harness.runs import load_run
+
+LAMMPS_BY_NORMAL = {"hooke": ["lammps_linear_history"],
+                    "hertz": ["lammps_mindlin", "lammps_mindlin_rescale", "lammps_mindlin_force",
+                              "lammps_mindlin_rescale_force"]}
+
+
+def normal_law(case):
+    from reference.resolved_case import resolve
+
+    return resolve(case, []).pair(0, 0).normal
+
+
+def code_models(code, normal):
+    if code == "lammps":
+        return LAMMPS_BY_NORMAL[normal]
+    return CODE_MODELS[code]
+
+
+def plan(case, codes=("native", "liggghts", "lammps"), models=None):
+    normal = normal_law(case)
+    specs = []
+    for code in codes:
+        if code == "native":
+            specs += [RunSpec("native", m) for m in (models or NATIVE_MODELS)]
+        else:
+            specs += [RunSpec(code, m) for m in code_models(code, normal) if models is None or m in models]
+    return specs
+
+
+def run_all(case, specs, out_dir: Path, overrides=(), progress=None):
+    """Runs every spec into out_dir/<code>__<model>; returns {label: Run or error text}."""
+    results = {}
+    for k, spec in enumerate(specs, 1):
+        if progress:
+            progress(f"  [{k}/{len(specs)}] {Path(case).stem} {spec.label}")
+        try:
+            d = execute(Path(case), spec, list(overrides), out_dir / spec.dirname)
+            results[spec.label] = load_run(d, label=spec.label)
+        except HarnessError as e:
+            results[spec.label] = str(e)
+    return results
+
+
+def print_progress(msg):
+    print(msg, file=sys.stderr, flush=True)

@@ -1,0 +1,117 @@
+"""Evaluating a case's oracles (harness/oracles.py) on its runs."""
+from dataclasses import dataclass
+
+from harness import analytical
+from harness.comparator import relative_error
+from harness.observables import impact_observables
+
+DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02}
+#: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
+RESTITUTION_TOLERANCE = 1e-3
+
+
+@dataclass
+class Check:
+    oracle: str
+    run: str
+    quantity: str
+    value: float
+    expected: float
+    tolerance: float
+    passed: bool
+
+    def text(self):
+        return (f"{self.oracle} {self.run} {self.quantity}: {self.value:.9g} vs {self.expected:.9g} "
+                f"(tolerance {self.tolerance:.3g}) {'pass' if self.passed else 'FAIL'}")
+
+
+def _rel(oracle, run, q, value, expected, tol):
+    err = float(relative_error(value, expected, scale=abs(expected)))
+    return Check(oracle, run, q, value, expected, tol, err <= tol)
+
+
+def _first_contact_setup(resolved, run):
+    ep = run.summary["contacts"][0]
+    i, j = int(ep["i"]), int(ep["j"])
+    ids = [p["id"] for p in resolved["particles"]]
+    if j < 0:
+        return analytical.effective_pair(resolved, ids.index(i), wall=-j - 1)
+    return analytical.effective_pair(resolved, ids.index(i), ids.index(j))
+
+
+def analytical_checks(name, tol, resolved, label, run):
+    if not run.summary.get("contacts"):
+        return [Check(name, label, "contact", 0.0, 1.0, 0.0, False)]
+    o = impact_observables(run)
+    r_eff, m_eff, pair = _first_contact_setup(resolved, run)
+    v0 = -o.get("normal_velocity_before", 0.0)
+    checks = []
+    if name == "hertz_normal_impact":
+        ref = analytical.hertz_impact(r_eff, m_eff, pair["youngs_eff"], v0)
+        for q in ("max_overlap", "max_normal_force", "contact_duration"):
+            checks.append(_rel(name, label, q, o[q], ref[q], tol))
+    elif name == "linear_normal_impact":
+        ref = analytical.linear_impact(pair["kn"], m_eff, resolved["case"]["contact"]["restitution"])
+        checks.append(_rel(name, label, "contact_duration", o["contact_duration"], ref["contact_duration"], tol))
+        e = ref["normal_restitution"]
+        checks.append(Check(name, label, "normal_restitution", o["normal_restitution"], e, RESTITUTION_TOLERANCE,
+                            abs(o["normal_restitution"] - e) <= RESTITUTION_TOLERANCE))
+    elif name == "rigid_body_sliding":
+        mu = resolved["friction"]
+        e_n = o["normal_restitution"]
+        radius = resolved["particles"][0]["radius"]
+        ref = analytical.rigid_sliding(v0, o["tangential_velocity_before"], mu, e_n, radius)
+        checks.append(Check(name, label, "sliding_throughout", 1.0 if ref["sliding_throughout"] else 0.0, 1.0, 0.0,
+                            ref["sliding_throughout"]))
+        checks.append(_rel(name, label, "tangential_velocity_after", o["tangential_velocity_after"],
+                           ref["tangential_velocity_after"], tol))
+        checks.append(_rel(name, label, "spin", o["spin_i"], ref["spin"], tol))
+    return checks
+
+
+def energy_checks(oracles, runs):
+    out = []
+    for model in oracles.energy_models:
+        label = f"native:{model}"
+        run = runs.get(label)
+        if run is None or isinstance(run, str):
+            out.append(Check("energy_closure", label, "run", 0.0, 1.0, 0.0, False))
+            continue
+        e = run.summary["energy"]
+        value = float(e["max_abs_residual"]) / abs(float(e["E0"]))
+        out.append(Check("energy_closure", label, "max_abs_residual_over_E0", value, 0.0, oracles.max_residual,
+                         value <= oracles.max_residual))
+    return out
+
+
+def replica_checks(oracles, runs):
+    from reference.compare_tool import compare_runs
+
+    out = []
+    for rep in oracles.replicas:
+        ref, nat = runs.get(rep.label), runs.get(f"native:{rep.model}")
+        if ref is None or nat is None or isinstance(ref, str) or isinstance(nat, str):
+            out.append(Check("cross_code", rep.label, "run", 0.0, 1.0, 0.0, False))
+            continue
+        r = compare_runs(ref.path, nat.path)
+        for q in ("x", "v", "w"):
+            out.append(Check("cross_code", rep.label, f"max_rel_err_{q}", r[q], 0.0, oracles.replica_tolerance,
+                             r[q] <= oracles.replica_tolerance))
+        out.append(Check("cross_code", rep.label, "contact_steps_equal", float(r["contact_steps_equal"]), 1.0, 0.0,
+                         bool(r["contact_steps_equal"])))
+    return out
+
+
+def evaluate(oracles, resolved, runs, analytical_runs):
+    """Every check of the case. `analytical_runs`: labels the analytical oracles apply to."""
+    checks = []
+    for name in oracles.analytical:
+        tol = oracles.analytical_tolerance or DEFAULT_TOLERANCE[name]
+        for label in analytical_runs:
+            run = runs.get(label)
+            if run is None or isinstance(run, str):
+                continue
+            checks += analytical_checks(name, tol, resolved, label, run)
+    checks += energy_checks(oracles, runs)
+    checks += replica_checks(oracles, runs)
+    return checks

@@ -1,0 +1,68 @@
+"""One case, end to end: its runs, its oracles, its verified numbers and
+their baseline."""
+import json
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from harness import baseline, case_runs, paths
+from harness.checks import evaluate
+from harness.numbers import run_numbers
+from harness.oracles import load_oracles
+from harness.run_command import HarnessError
+
+
+@dataclass
+class CaseResult:
+    case: Path
+    resolved: dict
+    runs: dict                   # label -> Run, or the error text of a run that failed
+    checks: list
+    numbers: dict                # "label.quantity" -> value
+    baseline_messages: list = field(default_factory=list)
+    baseline_missing: bool = False
+
+    @property
+    def failed_checks(self):
+        return [c for c in self.checks if not c.passed]
+
+    @property
+    def run_errors(self):
+        return {k: v for k, v in self.runs.items() if isinstance(v, str)}
+
+    @property
+    def passed(self):
+        return not self.failed_checks and not self.baseline_messages and not self.run_errors
+
+
+def resolve_json(case):
+    proc = subprocess.run([str(paths.DEMV), "resolve", str(case)], capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise HarnessError(proc.stderr.strip())
+    return json.loads(proc.stdout)
+
+
+def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models=None, progress=None,
+             with_baseline=True):
+    case = Path(case)
+    oracles = load_oracles(case)
+    resolved = resolve_json(case)
+    specs = case_runs.plan(case, codes, models)
+    runs = case_runs.run_all(case, specs, out_dir, progress=progress)
+    numbers = {}
+    for label, run in runs.items():
+        if not isinstance(run, str):
+            numbers.update({f"{label}.{k}": v for k, v in run_numbers(run).items()})
+    analytical_runs = [label for label in runs if label.startswith("native:")] + \
+        [label for label in runs if not label.startswith("native:")]
+    checks = evaluate(oracles, resolved, runs, analytical_runs)
+    result = CaseResult(case, resolved, runs, checks, numbers)
+    if with_baseline:
+        b = baseline.load(case)
+        if b is None:
+            result.baseline_missing = True
+            result.baseline_messages = [f"no baseline for {case.name}: create it with "
+                                        f"`build/bin/harness baseline --update cases/{case.name}`"]
+        else:
+            result.baseline_messages = baseline.moved(case, numbers, b)
+    return result
