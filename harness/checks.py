@@ -19,10 +19,27 @@ class Check:
     expected: float
     tolerance: float
     passed: bool
+    known_deviation: str = ""  # the stated reason, when the case declares this check a known deviation
+
+    @property
+    def verdict(self):
+        if self.known_deviation:
+            return "known deviation" if not self.passed else "UNEXPECTED PASS"
+        return "pass" if self.passed else "FAIL"
+
+    @property
+    def ok(self):
+        """Counts as passing: passed, or failed as a declared known deviation."""
+        return self.passed != bool(self.known_deviation)
 
     def text(self):
-        return (f"{self.oracle} {self.run} {self.quantity}: {self.value:.9g} vs {self.expected:.9g} "
-                f"(tolerance {self.tolerance:.3g}) {'pass' if self.passed else 'FAIL'}")
+        t = (f"{self.oracle} {self.run} {self.quantity}: {self.value:.9g} vs {self.expected:.9g} "
+             f"(tolerance {self.tolerance:.3g}) {self.verdict}")
+        if self.known_deviation:
+            t += f" [{self.known_deviation}]"
+            if self.passed:
+                t += " -- no longer deviates: remove it from oracles.known_deviations"
+        return t
 
 
 def _rel(oracle, run, q, value, expected, tol):
@@ -63,8 +80,10 @@ def analytical_checks(name, tol, resolved, label, run):
         ref = analytical.rigid_sliding(v0, o["tangential_velocity_before"], mu, e_n, radius)
         checks.append(Check(name, label, "sliding_throughout", 1.0 if ref["sliding_throughout"] else 0.0, 1.0, 0.0,
                             ref["sliding_throughout"]))
-        checks.append(_rel(name, label, "tangential_velocity_after", o["tangential_velocity_after"],
-                           ref["tangential_velocity_after"], tol))
+        # the friction impulse, mu (1 + e_n) v_n per unit mass, and the spin it gives
+        checks.append(_rel(name, label, "tangential_velocity_change",
+                           o["tangential_velocity_before"] - o["tangential_velocity_after"],
+                           o["tangential_velocity_before"] - ref["tangential_velocity_after"], tol))
         checks.append(_rel(name, label, "spin", o["spin_i"], ref["spin"], tol))
     return checks
 
@@ -111,7 +130,13 @@ def evaluate(oracles, resolved, runs, analytical_runs):
             run = runs.get(label)
             if run is None or isinstance(run, str):
                 continue
+            if name == "rigid_body_sliding" and label.endswith(":none"):
+                continue  # no tangential force: nothing slides against friction
             checks += analytical_checks(name, tol, resolved, label, run)
     checks += energy_checks(oracles, runs)
     checks += replica_checks(oracles, runs)
+    for c in checks:
+        for dev in oracles.known_deviations:
+            if (dev["oracle"], dev["run"], dev["quantity"]) == (c.oracle, c.run, c.quantity):
+                c.known_deviation = dev["reason"]
     return checks

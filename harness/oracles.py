@@ -7,6 +7,11 @@
       cross_code:
         tolerance: 1.0e-9                  # replica vs reference code, x, v, w
         replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, ...]
+      known_deviations:                    # checks that fail for a stated physical reason
+        - {oracle: rigid_body_sliding, run: native:proposed, quantity: spin, reason: "..."}
+
+A known deviation is strict: it is reported with its reason, and it fails the
+case once it no longer deviates (so that the entry is removed, not forgotten).
 
 `demv` does not read this section; the harness reads it straight from the
 file and rejects unknown keys, naming the file and the field.
@@ -21,7 +26,8 @@ from harness.run_command import HarnessError
 ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding")
 REFERENCE_CODES = ("liggghts", "lammps")
 DEFAULT_REPLICA_TOLERANCE = 1e-9
-ORACLE_KEYS = ("analytical", "analytical_tolerance", "energy_closure", "cross_code")
+ORACLE_KEYS = ("analytical", "analytical_tolerance", "energy_closure", "cross_code", "known_deviations")
+DEVIATION_KEYS = ("oracle", "run", "quantity", "reason")
 
 
 @dataclass
@@ -42,6 +48,7 @@ class Oracles:
     max_residual: float = None
     replicas: list = field(default_factory=list)
     replica_tolerance: float = DEFAULT_REPLICA_TOLERANCE
+    known_deviations: list = field(default_factory=list)  # dicts with DEVIATION_KEYS
 
 
 def _fail(path, fld, problem):
@@ -91,4 +98,10 @@ def load_oracles(path) -> Oracles:
                 _fail(path, "cross_code.replicas", f"'{item}' is not CODE:MODEL with CODE one of "
                                                    f"{', '.join(REFERENCE_CODES)}")
             o.replicas.append(Replica(code, model))
+    for k, dev in enumerate(raw.get("known_deviations") or []):
+        _check_keys(path, f"known_deviations.{k}", dev, DEVIATION_KEYS)
+        missing = [key for key in DEVIATION_KEYS if not dev.get(key)]
+        if missing:
+            _fail(path, f"known_deviations.{k}", f"missing {', '.join(missing)}")
+        o.known_deviations.append({key: str(dev[key]) for key in DEVIATION_KEYS})
     return o

@@ -24,7 +24,9 @@ class CaseResult:
 
     @property
     def failed_checks(self):
-        return [c for c in self.checks if not c.passed]
+        """Checks that fail the case: failures not declared as known deviations, and
+        known deviations that no longer deviate."""
+        return [c for c in self.checks if not c.ok]
 
     @property
     def run_errors(self):

@@ -18,7 +18,7 @@ def register(sub):
 
 def report(result, stream=sys.stdout):
     for c in result.checks:
-        print(("  " if c.passed else "  FAIL ") + c.text(), file=stream)
+        print(("  " if c.ok else "  FAIL ") + c.text(), file=stream)
     for label, err in result.run_errors.items():
         print(f"  FAIL run {label}: {err}", file=stream)
     for m in result.baseline_messages:

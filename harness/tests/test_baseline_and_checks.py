@@ -1,0 +1,59 @@
+"""Regression gating (harness/baseline.py) and oracle verdicts (harness/checks.py)
+on synthetic numbers."""
+import unittest
+
+from harness import baseline
+from harness.checks import Check
+
+
+class Moved(unittest.TestCase):
+    def setUp(self):
+        self.base = {"tolerance": 1e-8, "floor": 1e-12, "regenerate": "build/bin/harness baseline --update cases/x.yaml",
+                     "numbers": {"native:proposed.normal_restitution": 0.9, "native:proposed.lost_over_E0": 0.0}}
+
+    def test_unchanged_numbers_pass(self):
+        self.assertEqual(baseline.moved("x.yaml", dict(self.base["numbers"]), self.base), [])
+
+    def test_a_moved_number_names_itself_the_change_and_the_command(self):
+        now = dict(self.base["numbers"], **{"native:proposed.normal_restitution": 0.9 * (1 + 1e-6)})
+        msgs = baseline.moved("x.yaml", now, self.base)
+        self.assertEqual(len(msgs), 1)
+        self.assertIn("native:proposed.normal_restitution", msgs[0])
+        self.assertIn("+9.000e-07", msgs[0])
+        self.assertIn("harness baseline --update cases/x.yaml", msgs[0])
+
+    def test_within_tolerance_passes(self):
+        now = dict(self.base["numbers"], **{"native:proposed.normal_restitution": 0.9 * (1 + 1e-10)})
+        self.assertEqual(baseline.moved("x.yaml", now, self.base), [])
+
+    def test_zero_stays_zero_to_the_floor(self):
+        ok = dict(self.base["numbers"], **{"native:proposed.lost_over_E0": 1e-21})
+        self.assertEqual(baseline.moved("x.yaml", ok, self.base), [])
+        bad = dict(self.base["numbers"], **{"native:proposed.lost_over_E0": 1e-6})
+        self.assertEqual(len(baseline.moved("x.yaml", bad, self.base)), 1)
+
+    def test_a_vanished_number_fails(self):
+        now = {"native:proposed.normal_restitution": 0.9}
+        msgs = baseline.moved("x.yaml", now, self.base)
+        self.assertEqual(len(msgs), 1)
+        self.assertIn("not computed now", msgs[0])
+
+
+class KnownDeviation(unittest.TestCase):
+    def test_a_failure_with_a_reason_counts_as_ok(self):
+        c = Check("rigid_body_sliding", "native:proposed", "spin", 383.0, 368.8, 0.02, False, "a stated reason")
+        self.assertTrue(c.ok)
+        self.assertEqual(c.verdict, "known deviation")
+
+    def test_a_known_deviation_that_passes_fails(self):
+        c = Check("rigid_body_sliding", "native:proposed", "spin", 369.0, 368.8, 0.02, True, "a stated reason")
+        self.assertFalse(c.ok)
+        self.assertIn("remove it", c.text())
+
+    def test_plain_checks(self):
+        self.assertTrue(Check("o", "r", "q", 1.0, 1.0, 0.1, True).ok)
+        self.assertFalse(Check("o", "r", "q", 2.0, 1.0, 0.1, False).ok)
+
+
+if __name__ == "__main__":
+    unittest.main()
