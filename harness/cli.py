@@ -2,7 +2,8 @@
 import argparse
 import sys
 
-from harness import baseline_command, list_tests_command, replicas_command, run_command, verify_command
+from harness import (baseline_command, list_tests_command, replicas_command, report_command, run_command,
+                     verify_command)
 
 
 def main(argv=None):
@@ -13,6 +14,7 @@ def main(argv=None):
     list_tests_command.register(sub)
     verify_command.register(sub)
     baseline_command.register(sub)
+    report_command.register(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

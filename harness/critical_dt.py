@@ -250,18 +250,20 @@ def _min_named(items):
     return min(items)
 
 
-def predict(case) -> Prediction:
-    """The prediction for a resolved case (reference.resolved_case.ResolvedCase). Raises ValueError when
-    no pair of the case ever touches."""
-    touches = first_touches(case)
+def predict(case, until=None) -> Prediction:
+    """The prediction for a resolved case (reference.resolved_case.ResolvedCase), from the pairs that touch
+    before `until` (default: the case's run length steps * dt). Raises ValueError when none does."""
+    until = case.steps * case.dt if until is None else until
+    touches = [t for t in first_touches(case) if t.time <= until]
     if not touches:
-        raise ValueError(f"{case.name}: no pair touches when moved ballistically: no contact to predict for")
+        raise ValueError(f"{case.name}: no pair touches (moved ballistically) before {until:.4g} s: "
+                         "no contact to predict for")
     tangential = case.tangential != "none" and case.friction > 0.0
     rows = []
     for t in touches:
         lim = contact_limits(case.pair(*t.materials), t.r_eff, t.m_eff, t.impact_speed, tangential)
         lim.update(contact=t.label, touch_time=t.time, normal_speed=t.normal_speed,
-                   initial_overlap=t.initial_overlap)
+                   initial_overlap=t.initial_overlap, r_eff=t.r_eff, m_eff=t.m_eff, materials=t.materials)
         rows.append(lim)
     lead = max(rows, key=lambda r: r["impact_speed"])
     smallest = min(case.particles, key=lambda p: (p.radius, p.mass))
@@ -287,12 +289,12 @@ def predict(case) -> Prediction:
         contacts=rows)
 
 
-def predict_case(case_path, overrides=()):
+def predict_case(case_path, overrides=(), until=None):
     """(ResolvedCase, Prediction) of a case file after overrides (through `demv resolve`)."""
     from reference.resolved_case import resolve
 
     case = resolve(case_path, list(overrides))
-    return case, predict(case)
+    return case, predict(case, until)
 
 
 def describe(p: Prediction) -> str:

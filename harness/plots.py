@@ -9,6 +9,17 @@ from harness.runs import ENERGY_TERMS  # noqa: E402
 
 FIGSIZE = (7.0, 4.2)
 DPI = 110
+#: one colour per tangential model; a reference code's run is dashed in its replica's colour
+COLOURS = plt.get_cmap("tab10").colors
+MODEL_ORDER = ["proposed", "liggghts_history", "incremental_rescale", "lammps_linear_history", "lammps_mindlin",
+               "lammps_mindlin_rescale", "lammps_mindlin_force", "lammps_mindlin_rescale_force", "none"]
+
+
+def style(_k, label):
+    code, _, model = label.partition(":")
+    k = MODEL_ORDER.index(model) if model in MODEL_ORDER else len(MODEL_ORDER)
+    return {"color": COLOURS[k % 10], "ls": "-" if code == "native" else (0, (4, 3)),
+            "lw": 1.0 if code == "native" else 1.6}
 
 
 def _finish(fig, path):
@@ -22,10 +33,10 @@ def trajectories(runs, path, pid=None):
     """Velocity and spin of one particle over time, every run overlaid."""
     fig, axes = plt.subplots(2, 3, figsize=(10.5, 5.6), sharex=True)
     pid = pid if pid is not None else runs[0].particle_ids[0]
-    for run in runs:
+    for k, run in enumerate(runs):
         p = run.particle(pid)
         for ax, c in zip(axes.flat, ["vx", "vy", "vz", "wx", "wy", "wz"]):
-            ax.plot(p.time * 1e6, p[c], label=run.label, lw=1.0)
+            ax.plot(p.time * 1e6, p[c], label=run.label, **style(k, run.label))
             ax.set_title(f"particle {pid}: {c}", fontsize=9)
     for ax in axes[1]:
         ax.set_xlabel("time [us]")
@@ -52,14 +63,14 @@ def energy_stack(run, path):
 def residuals(runs, path):
     """residual / E0 over time, every run."""
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    for run in runs:
+    for k, run in enumerate(runs):
         e = run.energy
         if len(e):
-            ax.plot(e.time * 1e6, e.residual / e.total.iloc[0], label=run.label, lw=1.0)
+            ax.plot(e.time * 1e6, e.residual / e.total.iloc[0], label=run.label, **style(k, run.label))
     ax.set_xlabel("time [us]")
     ax.set_ylabel("residual / E0")
     ax.axhline(0.0, color="k", lw=0.5)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6, ncol=2)
     return _finish(fig, path)
 
 
@@ -67,16 +78,17 @@ def friction_limit(runs, path, limits):
     """|F_t| of the first contact against the friction limit of each model.
     `limits` maps a run label to a function fn -> F_lim."""
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    for run in runs:
+    for k, run in enumerate(runs):
         c = run.contacts
         if not len(c):
             continue
         first = c[(c.i == c.i.iloc[0]) & (c.j == c.j.iloc[0])]
         ft = np.sqrt(first.ftx ** 2 + first.fty ** 2 + first.ftz ** 2)
-        line, = ax.plot(first.time * 1e6, ft, lw=1.0, label=f"|F_t| {run.label}")
+        st = style(k, run.label)
+        ax.plot(first.time * 1e6, ft, label=f"|F_t| {run.label}", **st)
         lim = limits.get(run.label)
         if lim is not None:
-            ax.plot(first.time * 1e6, lim(first.fn.values), ls=":", color=line.get_color(), lw=1.0)
+            ax.plot(first.time * 1e6, lim(first.fn.values), ls=":", color=st["color"], lw=0.8)
     ax.set_xlabel("time [us]")
     ax.set_ylabel("force [N]  (dotted: friction limit)")
     ax.legend(fontsize=7)

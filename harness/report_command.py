@@ -1,0 +1,188 @@
+"""`harness report [CASE.yaml ...] [--out reports/latest] [--runs DIR] [--sweeps DIR] [--stability DIR]`
+
+Runs every case with every code and model, checks its oracles and baseline,
+and writes the comparison report: reports/latest/index.html and report.md,
+with PNG figures beside them (the HTML works offline). A summary table first
+(every case, every code and model: pass or fail against its oracles, the
+energy each loses without a mechanism), then per case: trajectories overlaid,
+the energy terms stacked, the residual over time, the tangential force against
+the friction limit, and the diff tables. Work-precision and stability sections
+are added from the sweep and stability outputs when they exist.
+"""
+import shutil
+from pathlib import Path
+
+from harness import paths, plots
+from harness.case_runs import print_progress
+from harness.diff import diff_runs
+from harness.numbers import energy_numbers
+from harness.observables import impact_observables
+from harness.report_writer import Report
+from harness.verification import run_case
+
+DEFAULT_OUT = paths.REPO / "reports" / "latest"
+DEFAULT_RUNS = paths.REPO / "runs" / "report"
+
+
+def register(sub):
+    p = sub.add_parser("report", help="run every case and write the comparison report", description=__doc__)
+    p.add_argument("cases", nargs="*", type=Path)
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    p.add_argument("--runs", type=Path, default=DEFAULT_RUNS, help="where the runs are kept")
+    p.add_argument("--sweeps", type=Path, default=paths.REPO / "runs" / "sweep")
+    p.add_argument("--stability", type=Path, default=paths.REPO / "runs" / "stability")
+    p.set_defaults(func=run)
+
+
+def friction_limit_of(label, mu):
+    """The friction limit each model uses, as a function of the normal force."""
+    model = label.split(":", 1)[1]
+    if model in ("proposed", "incremental_rescale"):
+        return lambda fn: mu * (fn * (fn > 0))
+    if model == "none":
+        return None
+    return lambda fn: mu * abs(fn)
+
+
+def _fmt(v, spec=".3e"):
+    return "-" if v is None else format(v, spec)
+
+
+def summary_rows(result):
+    """Per run: verdict against the oracles, energy without a mechanism."""
+    rows = []
+    for label, run in result.runs.items():
+        if isinstance(run, str):
+            rows.append([result.case.stem, label, "ERROR", "-", "-", "-", run.splitlines()[0][:160]])
+            continue
+        mine = [c for c in result.checks if c.run == label]
+        failed = [c for c in mine if not c.ok]
+        known = [c for c in mine if c.known_deviation and not c.passed]
+        verdict = "FAIL" if failed else ("pass (known deviation)" if known else ("pass" if mine else "baseline only"))
+        e = energy_numbers(run)
+        rows.append([result.case.stem, label, verdict, _fmt(e.get("max_abs_residual_over_E0")),
+                     _fmt(e.get("final_residual_over_E0")), _fmt(e.get("lost_at_separation_over_E0")),
+                     "; ".join(f"{c.oracle} {c.quantity}" for c in failed)])
+    return rows
+
+
+def observable_rows(result):
+    keys = ["normal_restitution", "tangential_restitution", "rebound_angle_deg", "spin_i", "contact_duration",
+            "max_overlap", "max_normal_force"]
+    rows = []
+    for label, run in result.runs.items():
+        if isinstance(run, str):
+            continue
+        o = impact_observables(run)
+        rows.append([label] + [_fmt(o.get(k), ".6g") for k in keys])
+    return ["run"] + keys, rows
+
+
+def diff_rows(result):
+    runs = {k: v for k, v in result.runs.items() if not isinstance(v, str)}
+    pairs = []
+    for label in runs:
+        code, model = label.split(":", 1)
+        if code != "native" and f"native:{model}" in runs:
+            pairs.append((f"native:{model}", label))
+    if "native:proposed" in runs:
+        pairs += [("native:proposed", label) for label in runs if label != "native:proposed"]
+    cols = ["max_rel_x", "max_rel_v", "max_rel_w", "max_rel_fn", "max_rel_ft", "final_rel_v", "final_rel_w",
+            "obs_normal_restitution", "obs_rebound_angle_deg", "obs_spin_i", "obs_contact_duration",
+            "max_rel_residual"]
+    rows = []
+    for a, b in pairs:
+        d = diff_runs(runs[a], runs[b])
+        rows.append([a, b] + [_fmt(d.get(c), ".2e") for c in cols] +
+                    ["yes" if d["contact_steps_equal"] else "no", "yes" if d["interpolated"] else "no"])
+    return ["a", "b"] + cols + ["contact steps equal", "interpolated"], rows
+
+
+def case_figures(result, fig_dir):
+    runs = {k: v for k, v in result.runs.items() if not isinstance(v, str)}
+    shown = [r for k, r in runs.items() if not k.startswith("native:") or k in
+             ("native:proposed", "native:incremental_rescale", "native:liggghts_history")]
+    mu = float(result.resolved["friction"])
+    figs = [plots.trajectories(shown, fig_dir / "trajectories.png")]
+    for label in ("native:proposed", "liggghts:liggghts_history", "native:liggghts_history"):
+        if label in runs:
+            figs.append(plots.energy_stack(runs[label], fig_dir / f"energy_{label.replace(':', '_')}.png"))
+    figs.append(plots.residuals(list(runs.values()), fig_dir / "residual.png"))
+    limits = {label: friction_limit_of(label, mu) for label in runs}
+    figs.append(plots.friction_limit(shown, fig_dir / "friction_limit.png", limits))
+    return figs
+
+
+def run(args):
+    cases = args.cases or sorted(paths.CASES.glob("*.yaml"))
+    out = args.out
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    report = Report("demv verification report")
+    summary, sections = [], []
+    for n, case in enumerate(cases, 1):
+        print_progress(f"[{n}/{len(cases)}] {case.name}")
+        result = run_case(case, args.runs / case.stem, progress=print_progress)
+        summary += summary_rows(result)
+        fig_dir = out / case.stem
+        fig_dir.mkdir(parents=True, exist_ok=True)
+        sections.append((result, case_figures(result, fig_dir)))
+    report.heading("Summary", 2)
+    report.paragraph("Every case with every code and model. Verdict: against the case's oracles (analytical, "
+                     "energy closure, cross-code; cases/*.yaml `oracles`). Energy without a mechanism: "
+                     "max and final |residual| and lost_at_separation, over E0 (MODEL.md §5).")
+    report.table(["case", "run", "verdict", "max abs residual / E0", "final residual / E0",
+                  "lost at separation / E0", "failed checks"], summary)
+    _extra_sections(report, args, out)
+    for result, figs in sections:
+        c = result.resolved["case"]
+        report.heading(result.case.stem, 2)
+        report.paragraph(str(c.get("description", "")))
+        report.paragraph(f"dt = {result.resolved['dt']:.3g} s, {result.resolved['steps']} steps. Case verdict: "
+                         f"**{'PASS' if result.passed else 'FAIL'}**.")
+        if result.checks:
+            report.table(["oracle", "run", "quantity", "value", "expected", "tolerance", "verdict"],
+                         [[ch.oracle, ch.run, ch.quantity, f"{ch.value:.6g}", f"{ch.expected:.6g}",
+                           f"{ch.tolerance:.3g}", ch.verdict + (f" ({ch.known_deviation})" if ch.known_deviation
+                                                               else "")]
+                          for ch in result.checks])
+        for m in result.baseline_messages:
+            report.paragraph("FAIL baseline: " + m)
+        for f in figs:
+            report.image(f.relative_to(out), f.stem.replace("_", " "))
+        head, rows = observable_rows(result)
+        report.heading("Post-collision observables", 3)
+        report.table(head, rows)
+        head, rows = diff_rows(result)
+        report.heading("Differences between runs (relative, one comparator)", 3)
+        report.table(head, rows)
+    report.write(out)
+    print(f"report: {out / 'index.html'} and {out / 'report.md'}")
+    return 0
+
+
+def _extra_sections(report, args, out):
+    """Work-precision and stability sections from their outputs, when present."""
+    try:
+        from harness import stability, work_precision
+    except ImportError:
+        return
+    if args.sweeps.exists() and any(args.sweeps.iterdir()):
+        report.heading("Work-precision", 2)
+        for d in sorted(p for p in args.sweeps.iterdir() if p.is_dir()):
+            report.heading(d.name, 3)
+            report.markdown(work_precision.summary_markdown(d))
+            for f in work_precision.make_figures(d):
+                dest = out / "work_precision" / d.name / Path(f).name
+                dest.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copy(f, dest)
+                report.image(dest.relative_to(out), Path(f).stem)
+    if args.stability.exists() and any(args.stability.iterdir()):
+        report.heading("Stability", 2)
+        report.markdown(stability.summary_markdown(args.stability))
+        for f in stability.make_maps(args.stability):
+            dest = out / "stability" / Path(f).name
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(f, dest)
+            report.image(dest.relative_to(out), Path(f).stem)

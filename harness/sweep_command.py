@@ -1,0 +1,311 @@
+"""`harness sweep CASE.yaml [--codes native,liggghts,lammps] [--models m1,m2] [--points N] [--repeats K] [--out DIR]`
+
+Runs each code and tangential model over a time-step sweep from t_c/10 to
+t_c/2000 (log-spaced, N points, default 10) and measures each run's error and
+cost (harness/work_precision.py says what and how).
+
+t_c: the Hertz (or linear) contact time of the case's first contact at the
+normal approach speed at first touch (harness/critical_dt.py). Each dt is
+rounded so that a whole number of steps covers the case's run length exactly.
+
+Error: against the native run of the same model at t_c/20000 (the fine
+reference; its own error is estimated from a run at t_c/10000), and against
+the analytical value where there is one.
+
+Cost: each run is repeated K times (default 3) for its cost, without per-step
+output, and the minimum is kept:
+  native: `demv run` with output.every = steps and output.energy = false (the
+    ledger compiled out, as the reference codes have none). wall_s = the
+    engine's wall_seconds (summary.json, no start-up), wall_s_process = the
+    process wall time, cpu_s = user + system of the process
+    (getrusage(RUSAGE_CHILDREN) deltas);
+  liggghts, lammps: the adapters' input script with its dump commands removed,
+    run by the binary (reference/code_runner.py). wall_s = the binary's wall
+    time, cpu_s its user + system time, wall_s_zero_step / cpu_s_zero_step the
+    same script with `run 0` (start-up: reading the input, set-up), and
+    wall_s_no_startup = wall_s - wall_s_zero_step (cpu_s_no_startup alike).
+  wall_s_dumped: the wall time of the run the errors come from, with every
+    step written (native: engine with output; reference: the binary with dumps).
+The work-precision diagrams plot wall_s (native) / wall_s_no_startup
+(reference) on the left and wall_s_process / wall_s on the right.
+
+Writes DIR/sweep.csv (a row per code, model, dt), DIR/orders.csv (fitted order
+per code, model, observable, against reference|analytical, with the fit range),
+DIR/meta.json, DIR/wp_*.png and DIR/dt_*.png; prints a progress line per run
+and the table of orders. Pairs a reference code does not offer are skipped
+with a note. Default DIR: runs/sweep/<case name>.
+"""
+import json
+import math
+import re
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from harness import paths, work_precision
+from harness.critical_dt import describe, predict
+from harness.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
+from harness.run_command import HarnessError
+from harness.runs import load_run
+
+CODES = ("native", "liggghts", "lammps")
+DEFAULT_POINTS = 10
+DEFAULT_REPEATS = 3
+COARSEST, FINEST = 10.0, 2000.0      # dt = t_c / factor
+REFERENCE_FACTOR = 20000.0           # the fine reference: native at t_c / 20000
+CHECK_FACTOR = 10000.0               # its error estimate
+
+
+def register(sub):
+    p = sub.add_parser("sweep", help="error against run time over a time-step sweep (work-precision)",
+                       description=__doc__, formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+    p.add_argument("case", type=Path)
+    p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated (default: all three)")
+    p.add_argument("--models", default=None,
+                   help="comma-separated tangential models (default: every native model but none)")
+    p.add_argument("--points", type=int, default=DEFAULT_POINTS, help=f"dt values (>= 8; default {DEFAULT_POINTS})")
+    p.add_argument("--repeats", type=int, default=DEFAULT_REPEATS,
+                   help=f"timing repeats, the minimum is kept (default {DEFAULT_REPEATS})")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
+    p.add_argument("--out", type=Path, help="output directory (default runs/sweep/<case name>)")
+    p.add_argument("--keep-runs", action="store_true", help="keep every run directory under DIR/runs")
+    p.set_defaults(func=run)
+
+
+def _split(text, valid, what):
+    items = [s.strip() for s in text.split(",") if s.strip()]
+    for s in items:
+        if s not in valid:
+            raise HarnessError(f"unknown {what} '{s}' (valid: {', '.join(valid)})")
+    return items
+
+
+def _rusage_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def offered(code, model, normal):
+    """None when `code` runs `model` with this normal law, else the reason it is skipped (reference/README.md)."""
+    if code == "native":
+        return None if model in NATIVE_MODELS else f"the native runner has no model {model}"
+    if model not in CODE_MODELS.get(code, []):
+        return f"{code} does not offer {model}"
+    if code == "lammps" and model == "lammps_linear_history" and normal != "hooke":
+        return "LAMMPS linear_history needs normal: hooke"
+    if code == "lammps" and model.startswith("lammps_mindlin") and normal != "hertz":
+        return f"LAMMPS {model} needs normal: hertz"
+    return None
+
+
+def time_sets(case, dt, steps):
+    """--set overrides for dt and the step count (time.steps or time.duration, as the case gives it)."""
+    t = case.case.get("time") or {}
+    if t.get("steps") is not None:
+        return [f"time.dt={dt!r}", f"time.steps={steps}"]
+    return [f"time.dt={dt!r}", f"time.duration={steps * dt!r}"]
+
+
+def time_native(case_path, sets, steps, repeats, tmp):
+    """(engine wall, process wall, cpu) minima of `repeats` native runs without per-step output."""
+    cmd = [str(paths.DEMV), "run", str(case_path), "--out", str(tmp / "t")]
+    for s in list(sets) + [f"output.every={steps}", "output.energy=false"]:
+        cmd += ["--set", s]
+    best = [math.inf, math.inf, math.inf]
+    for _ in range(repeats):
+        c0, t0 = _rusage_cpu(), time.perf_counter()
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        cpu = _rusage_cpu() - c0
+        if proc.returncode != 0:
+            raise HarnessError(proc.stderr.strip() or f"demv exited with {proc.returncode}")
+        engine = float(json.loads((tmp / "t" / "summary.json").read_text())["wall_seconds"])
+        best = [min(best[0], engine), min(best[1], wall), min(best[2], cpu)]
+    shutil.rmtree(tmp / "t", ignore_errors=True)
+    return best
+
+
+def _strip_dumps(script):
+    return "\n".join(l for l in script.splitlines() if l.split()[:1] not in (["dump"], ["dump_modify"]))
+
+
+def _zero_steps(script):
+    out, n = re.subn(r"(?m)^run(\s+)\d+\s*$", r"run\g<1>0", script)
+    if n != 1:
+        raise HarnessError("cannot find the one `run N` line of the reference input to make a zero-step run")
+    return out
+
+
+def time_reference(code, case_path, sets, repeats, tmp):
+    """(wall, cpu, wall zero-step, cpu zero-step) minima of `repeats` runs of the code's binary on the
+    adapters' input without dumps."""
+    from reference import code_runner, lammps_input, liggghts_input, parameter_mapping, resolved_case
+
+    case = resolved_case.resolve(case_path, list(sets))
+    if code == "liggghts":
+        script = liggghts_input.script(case, parameter_mapping.liggghts_mapping(case))
+    else:
+        script = lammps_input.script(case, parameter_mapping.lammps_mapping(case))
+    script = _strip_dumps(script)
+    zero = _zero_steps(script)
+    out = []
+    for text in (script, zero):
+        best_w, best_c = math.inf, math.inf
+        for _ in range(repeats):
+            work = Path(tempfile.mkdtemp(prefix=f"demv-sweep-{code}-", dir=tmp))
+            c0 = _rusage_cpu()
+            r = code_runner.run_code(code, text, work)
+            cpu = _rusage_cpu() - c0
+            best_w, best_c = min(best_w, r.wall_seconds), min(best_c, cpu)
+            shutil.rmtree(work, ignore_errors=True)
+        out += [best_w, best_c]
+    return out
+
+
+def _row_errors(row, obs, ref, ana_values):
+    for k, v in work_precision.errors_against_reference(obs, ref).items():
+        row[f"err_ref_{k}"] = v
+    for k, v in work_precision.errors_against_analytical(obs, ana_values).items():
+        row[f"err_ana_{k}"] = v
+    for k in work_precision.SCALARS + ["energy_residual"]:
+        row[f"val_{k}"] = obs.get(k) if obs.get(k) is not None else math.nan
+
+
+def run(args):
+    from reference.resolved_case import resolve
+
+    if not args.case.exists():
+        raise HarnessError(f"{args.case}: no such case file")
+    if args.points < 8:
+        raise HarnessError("--points must be at least 8")
+    if args.repeats < 1:
+        raise HarnessError("--repeats must be at least 1")
+    codes = _split(args.codes, CODES, "code")
+    models = _split(args.models, NATIVE_MODELS, "model") if args.models else [m for m in NATIVE_MODELS if m != "none"]
+    case = resolve(args.case, args.overrides)
+    try:
+        pred = predict(case)
+    except ValueError as e:
+        raise HarnessError(str(e))
+    out = args.out or (paths.REPO / "runs" / "sweep" / case.name)
+    out.mkdir(parents=True, exist_ok=True)
+    t_c = pred.t_c
+    T = case.steps * case.dt
+    normal = case.pair(0, 0).normal
+    print(f"sweep {case.name}: run length {T:.4g} s")
+    print(describe(pred))
+
+    pairs, notes = [], []
+    for code in codes:
+        for model in models:
+            why = offered(code, model, normal)
+            if why:
+                if code != "native":
+                    notes.append(f"skipped {code}:{model}: {why}")
+                continue
+            pairs.append((code, model))
+    for n in notes:
+        print(f"  {n}")
+
+    def grid(factor):
+        steps = max(1, int(round(T / (t_c / factor))))
+        return T / steps, steps
+
+    factors = np.logspace(math.log10(COARSEST), math.log10(FINEST), args.points)
+    ladder = [grid(f) for f in factors]
+    ana_values, ana_basis = work_precision.analytical_values(case, pred)
+
+    keep = out / "runs" if args.keep_runs else None
+    tmp_root = Path(tempfile.mkdtemp(prefix="demv_sweep_"))
+    rows, ref_obs, ref_unc = [], {}, {}
+    try:
+        base = keep or tmp_root
+        # fine references, one per model that is swept
+        for model in dict.fromkeys(m for _, m in pairs):
+            obs = {}
+            for factor in (REFERENCE_FACTOR, CHECK_FACTOR):
+                dt, steps = grid(factor)
+                d = base / f"reference__{model}__{int(factor)}"
+                t0 = time.perf_counter()
+                execute(args.case, RunSpec("native", model), list(args.overrides) + time_sets(case, dt, steps), d)
+                obs[factor] = work_precision.measure(load_run(d))
+                if keep is None:
+                    shutil.rmtree(d, ignore_errors=True)
+                print(f"  reference native:{model} dt = t_c/{factor:.0f} ({steps} steps): "
+                      f"{time.perf_counter() - t0:.2f} s", flush=True)
+            ref_obs[model] = obs[REFERENCE_FACTOR]
+            ref_unc[model] = work_precision.errors_against_reference(obs[CHECK_FACTOR], obs[REFERENCE_FACTOR])
+        total = len(pairs) * len(ladder)
+        k = 0
+        for code, model in pairs:
+            skip = None
+            for dt, steps in ladder:
+                k += 1
+                if skip:
+                    continue
+                sets = list(args.overrides) + time_sets(case, dt, steps)
+                d = base / f"{code}__{model}__{steps}"
+                t0 = time.perf_counter()
+                try:
+                    execute(args.case, RunSpec(code, model), sets, d)
+                    run_ = load_run(d)
+                    obs = work_precision.measure(run_)
+                    row = {"code": code, "model": model, "dt": dt, "dt_over_tc": dt / t_c, "steps": steps,
+                           "wall_s_dumped": float(run_.summary["wall_seconds"])}
+                    spec_sets = sets + [f"contact.tangential={model}"]
+                    if code == "native":
+                        row["wall_s"], row["wall_s_process"], row["cpu_s"] = time_native(
+                            args.case, spec_sets, steps, args.repeats, tmp_root)
+                        row["wall_s_no_startup"] = row["wall_s"]
+                        row["cpu_s_no_startup"] = math.nan
+                        row["wall_s_zero_step"] = row["cpu_s_zero_step"] = math.nan
+                    else:
+                        w, c, w0, c0 = time_reference(code, args.case, spec_sets, args.repeats, tmp_root)
+                        row.update(wall_s=w, wall_s_process=w, cpu_s=c, wall_s_zero_step=w0, cpu_s_zero_step=c0,
+                                   wall_s_no_startup=w - w0, cpu_s_no_startup=c - c0)
+                except HarnessError as e:
+                    skip = str(e).splitlines()[0]
+                    notes.append(f"skipped {code}:{model} from dt = {dt:.4g} s on: {skip}")
+                    print(f"  [{k}/{total}] {code}:{model}: {skip} -- skipping the pair", flush=True)
+                    continue
+                finally:
+                    if keep is None:
+                        shutil.rmtree(d, ignore_errors=True)
+                _row_errors(row, obs, ref_obs[model], ana_values)
+                rows.append(row)
+                print(f"  [{k}/{total}] {code}:{model} dt = t_c/{t_c / dt:.1f} ({steps} steps): wall "
+                      f"{row['wall_s']:.3g} s (no start-up {row['wall_s_no_startup']:.3g} s), "
+                      f"err post_velocity {row['err_ref_post_velocity']:.2e}, "
+                      f"energy residual {row['val_energy_residual']:.2e} [{time.perf_counter() - t0:.1f} s]",
+                      flush=True)
+    finally:
+        shutil.rmtree(tmp_root, ignore_errors=True)
+    if not rows:
+        raise HarnessError("no run of the sweep succeeded")
+    sweep = pd.DataFrame(rows)
+    sweep.to_csv(out / "sweep.csv", index=False, float_format="%.10g")
+    orders_df = work_precision.orders(sweep, ref_unc)
+    orders_df.to_csv(out / "orders.csv", index=False, float_format="%.6g")
+    meta = {"case": case.name, "case_file": str(args.case), "overrides": list(args.overrides), "t_c": t_c,
+            "run_length": T, "prediction": pred.as_dict(), "reference": f"native at t_c/{REFERENCE_FACTOR:.0f}",
+            "reference_check": f"native at t_c/{CHECK_FACTOR:.0f}", "repeats": args.repeats,
+            "analytical": ana_values, "analytical_basis": ana_basis, "notes": notes,
+            "reference_uncertainty": ref_unc,
+            "cost": "native: wall_s = engine wall_seconds, output only at the first and last step, ledger "
+                    "compiled out; reference codes: binary wall time, dumps removed, wall_s_no_startup = "
+                    "wall_s - wall of the same input with run 0; all: min of the repeats"}
+    (out / "meta.json").write_text(json.dumps(meta, indent=1, default=float))
+    figs = work_precision.make_figures(out)
+    print()
+    print(work_precision.summary_table(out))
+    for n in notes:
+        print(f"note: {n}")
+    print(f"wrote {out / 'sweep.csv'}, {out / 'orders.csv'} and {len(figs)} figures")
+    return 0
