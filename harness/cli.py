@@ -2,8 +2,8 @@
 import argparse
 import sys
 
-from harness import (baseline_command, list_tests_command, replicas_command, report_command, run_command,
-                     verify_command)
+from harness import (baseline_command, compare_command, list_tests_command, replicas_command, report_command,
+                     run_command, verify_command)
 
 
 def main(argv=None):
@@ -15,6 +15,7 @@ def main(argv=None):
     verify_command.register(sub)
     baseline_command.register(sub)
     report_command.register(sub)
+    compare_command.register(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

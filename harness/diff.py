@@ -15,16 +15,21 @@ from harness.runs import ENERGY_TERMS, Run
 GROUPS = {"x": ["x", "y", "z"], "v": ["vx", "vy", "vz"], "w": ["wx", "wy", "wz"]}
 
 
-def _group_errors(al, cols):
+def _group_errors(al, cols, displacement=False):
     """max and final relative error of a vector quantity over all particles,
-    against the largest magnitude the quantity takes in either run."""
+    against the largest magnitude the quantity takes in either run (positions:
+    the largest displacement from the start, as the replica checks judge them)."""
+    def values(df, pid):
+        v = df[cols].values
+        return v - al.a[pid][cols].values[0] if displacement else v
+
     scale = 0.0
     for pid in al.a:
         for df in (al.a[pid], al.b[pid]):
-            scale = max(scale, float(np.max(np.abs(df[cols].values))))
+            scale = max(scale, float(np.max(np.abs(values(df, pid)))))
     worst = final = 0.0
     for pid in al.a:
-        err = relative_error(al.a[pid][cols].values, al.b[pid][cols].values, scale=scale, floor=1e-300)
+        err = relative_error(values(al.a[pid], pid), values(al.b[pid], pid), scale=scale, floor=1e-300)
         worst = max(worst, float(np.max(err)) if err.size else 0.0)
         final = max(final, float(np.max(err[-1])) if err.size else 0.0)
     return worst, final
@@ -62,7 +67,7 @@ def diff_runs(a: Run, b: Run):
     al = align(a, b)
     d = {"a": a.label, "b": b.label, "interpolated": al.interpolated}
     for name, cols in GROUPS.items():
-        d[f"max_rel_{name}"], d[f"final_rel_{name}"] = _group_errors(al, cols)
+        d[f"max_rel_{name}"], d[f"final_rel_{name}"] = _group_errors(al, cols, displacement=name == "x")
     f = _contact_force_errors(a, b)
     if f:
         d["max_rel_fn"], d["max_rel_ft"] = f["fn"], f["ft"]

@@ -14,10 +14,8 @@ from pathlib import Path
 
 from harness import paths, plots
 from harness.case_runs import print_progress
-from harness.diff import diff_runs
-from harness.numbers import energy_numbers
-from harness.observables import impact_observables
 from harness.report_writer import Report
+from harness.tables import diff_rows, friction_limit_of, observable_rows, summary_rows
 from harness.verification import run_case
 
 DEFAULT_OUT = paths.REPO / "reports" / "latest"
@@ -32,70 +30,6 @@ def register(sub):
     p.add_argument("--sweeps", type=Path, default=paths.REPO / "runs" / "sweep")
     p.add_argument("--stability", type=Path, default=paths.REPO / "runs" / "stability")
     p.set_defaults(func=run)
-
-
-def friction_limit_of(label, mu):
-    """The friction limit each model uses, as a function of the normal force."""
-    model = label.split(":", 1)[1]
-    if model in ("proposed", "incremental_rescale"):
-        return lambda fn: mu * (fn * (fn > 0))
-    if model == "none":
-        return None
-    return lambda fn: mu * abs(fn)
-
-
-def _fmt(v, spec=".3e"):
-    return "-" if v is None else format(v, spec)
-
-
-def summary_rows(result):
-    """Per run: verdict against the oracles, energy without a mechanism."""
-    rows = []
-    for label, run in result.runs.items():
-        if isinstance(run, str):
-            rows.append([result.case.stem, label, "ERROR", "-", "-", "-", run.splitlines()[0][:160]])
-            continue
-        mine = [c for c in result.checks if c.run == label]
-        failed = [c for c in mine if not c.ok]
-        known = [c for c in mine if c.known_deviation and not c.passed]
-        verdict = "FAIL" if failed else ("pass (known deviation)" if known else ("pass" if mine else "baseline only"))
-        e = energy_numbers(run)
-        rows.append([result.case.stem, label, verdict, _fmt(e.get("max_abs_residual_over_E0")),
-                     _fmt(e.get("final_residual_over_E0")), _fmt(e.get("lost_at_separation_over_E0")),
-                     "; ".join(f"{c.oracle} {c.quantity}" for c in failed)])
-    return rows
-
-
-def observable_rows(result):
-    keys = ["normal_restitution", "tangential_restitution", "rebound_angle_deg", "spin_i", "contact_duration",
-            "max_overlap", "max_normal_force"]
-    rows = []
-    for label, run in result.runs.items():
-        if isinstance(run, str):
-            continue
-        o = impact_observables(run)
-        rows.append([label] + [_fmt(o.get(k), ".6g") for k in keys])
-    return ["run"] + keys, rows
-
-
-def diff_rows(result):
-    runs = {k: v for k, v in result.runs.items() if not isinstance(v, str)}
-    pairs = []
-    for label in runs:
-        code, model = label.split(":", 1)
-        if code != "native" and f"native:{model}" in runs:
-            pairs.append((f"native:{model}", label))
-    if "native:proposed" in runs:
-        pairs += [("native:proposed", label) for label in runs if label != "native:proposed"]
-    cols = ["max_rel_x", "max_rel_v", "max_rel_w", "max_rel_fn", "max_rel_ft", "final_rel_v", "final_rel_w",
-            "obs_normal_restitution", "obs_rebound_angle_deg", "obs_spin_i", "obs_contact_duration",
-            "max_rel_residual"]
-    rows = []
-    for a, b in pairs:
-        d = diff_runs(runs[a], runs[b])
-        rows.append([a, b] + [_fmt(d.get(c), ".2e") for c in cols] +
-                    ["yes" if d["contact_steps_equal"] else "no", "yes" if d["interpolated"] else "no"])
-    return ["a", "b"] + cols + ["contact steps equal", "interpolated"], rows
 
 
 def case_figures(result, fig_dir):

@@ -23,7 +23,9 @@ output, and the minimum is kept:
     run by the binary (reference/code_runner.py). wall_s = the binary's wall
     time, cpu_s its user + system time, wall_s_zero_step / cpu_s_zero_step the
     same script with `run 0` (start-up: reading the input, set-up), and
-    wall_s_no_startup = wall_s - wall_s_zero_step (cpu_s_no_startup alike).
+    wall_s_no_startup = wall_s - wall_s_zero_step (cpu_s_no_startup alike);
+    loop_s: the code's own "Loop time" from its log (the time stepping
+    alone), as a check of wall_s_no_startup.
   wall_s_dumped: the wall time of the run the errors come from, with every
     step written (native: engine with output; reference: the binary with dumps).
 The work-precision diagrams plot wall_s (native) / wall_s_no_startup
@@ -92,6 +94,17 @@ def _rusage_cpu():
     return r.ru_utime + r.ru_stime
 
 
+def execute_retry(case, spec, sets, d, tries=5):
+    """execute(), retried a few times when the runner cannot be started (e.g. while it is being rebuilt)."""
+    for k in range(tries):
+        try:
+            return execute(case, spec, sets, d)
+        except OSError:
+            if k == tries - 1:
+                raise
+            time.sleep(3.0)
+
+
 def offered(code, model, normal):
     """None when `code` runs `model` with this normal law, else the reason it is skipped (reference/README.md)."""
     if code == "native":
@@ -157,16 +170,28 @@ def time_reference(code, case_path, sets, repeats, tmp):
     zero = _zero_steps(script)
     out = []
     for text in (script, zero):
-        best_w, best_c = math.inf, math.inf
+        best_w, best_c, best_loop = math.inf, math.inf, math.inf
         for _ in range(repeats):
             work = Path(tempfile.mkdtemp(prefix=f"demv-sweep-{code}-", dir=tmp))
             c0 = _rusage_cpu()
             r = code_runner.run_code(code, text, work)
             cpu = _rusage_cpu() - c0
             best_w, best_c = min(best_w, r.wall_seconds), min(best_c, cpu)
+            best_loop = min(best_loop, _loop_time(work / code_runner.LOG_FILE))
             shutil.rmtree(work, ignore_errors=True)
         out += [best_w, best_c]
-    return out
+        if text is script:
+            loop = best_loop
+    return out + [loop]
+
+
+def _loop_time(log):
+    """The code's own "Loop time of X on 1 procs for N steps" (the time stepping alone), nan if absent."""
+    try:
+        m = re.findall(r"Loop time of ([0-9.eE+-]+) on", Path(log).read_text(errors="replace"))
+    except OSError:
+        return math.nan
+    return float(m[-1]) if m else math.nan
 
 
 def _row_errors(row, obs, ref, ana_values):
@@ -234,7 +259,7 @@ def run(args):
                 dt, steps = grid(factor)
                 d = base / f"reference__{model}__{int(factor)}"
                 t0 = time.perf_counter()
-                execute(args.case, RunSpec("native", model), list(args.overrides) + time_sets(case, dt, steps), d)
+                execute_retry(args.case, RunSpec("native", model), list(args.overrides) + time_sets(case, dt, steps), d)
                 obs[factor] = work_precision.measure(load_run(d))
                 if keep is None:
                     shutil.rmtree(d, ignore_errors=True)
@@ -254,7 +279,7 @@ def run(args):
                 d = base / f"{code}__{model}__{steps}"
                 t0 = time.perf_counter()
                 try:
-                    execute(args.case, RunSpec(code, model), sets, d)
+                    execute_retry(args.case, RunSpec(code, model), sets, d)
                     run_ = load_run(d)
                     obs = work_precision.measure(run_)
                     row = {"code": code, "model": model, "dt": dt, "dt_over_tc": dt / t_c, "steps": steps,
@@ -265,11 +290,11 @@ def run(args):
                             args.case, spec_sets, steps, args.repeats, tmp_root)
                         row["wall_s_no_startup"] = row["wall_s"]
                         row["cpu_s_no_startup"] = math.nan
-                        row["wall_s_zero_step"] = row["cpu_s_zero_step"] = math.nan
+                        row["wall_s_zero_step"] = row["cpu_s_zero_step"] = row["loop_s"] = math.nan
                     else:
-                        w, c, w0, c0 = time_reference(code, args.case, spec_sets, args.repeats, tmp_root)
+                        w, c, w0, c0, loop = time_reference(code, args.case, spec_sets, args.repeats, tmp_root)
                         row.update(wall_s=w, wall_s_process=w, cpu_s=c, wall_s_zero_step=w0, cpu_s_zero_step=c0,
-                                   wall_s_no_startup=w - w0, cpu_s_no_startup=c - c0)
+                                   wall_s_no_startup=w - w0, cpu_s_no_startup=c - c0, loop_s=loop)
                 except HarnessError as e:
                     skip = str(e).splitlines()[0]
                     notes.append(f"skipped {code}:{model} from dt = {dt:.4g} s on: {skip}")

@@ -60,6 +60,8 @@ ROUNDOFF_FLOOR = 1e-13
 FIT_MAX_ERROR = 0.1
 #: the fit floor is this many times the reference's own estimated error
 REFERENCE_FLOOR_FACTOR = 10.0
+#: a slope between the two finest points below this (in magnitude) is a plateau
+PLATEAU_SLOPE = 0.3
 
 
 def measure(run):
@@ -297,10 +299,13 @@ def make_figures(sweep_dir):
                                   (orders_df.observable == name) & (orders_df.against == against)]
                     if len(o) and np.isfinite(o.order.iloc[0]):
                         r = o.iloc[0]
-                        lab += f"  p={r.order:.2f}"
-                        xs = np.array([r.fit_dt_over_tc_min, r.fit_dt_over_tc_max])
-                        ax.plot(xs, 10 ** (r.intercept_log10 + r.order * np.log10(xs)), color=st["color"],
-                                lw=3.0, alpha=0.35, solid_capstyle="butt")
+                        if against == "analytical" and not abs(r.local_slope_fine) >= PLATEAU_SLOPE:
+                            lab += f"  plateau {r.error_finest:.2g}"
+                        else:
+                            lab += f"  p={r.order:.2f}"
+                            xs = np.array([r.fit_dt_over_tc_min, r.fit_dt_over_tc_max])
+                            ax.plot(xs, 10 ** (r.intercept_log10 + r.order * np.log10(xs)), color=st["color"],
+                                    lw=3.0, alpha=0.35, solid_capstyle="butt")
                 ax.plot(g.dt_over_tc, _positive(g[c]), label=lab, **st)
             ax.set_xscale("log")
             ax.set_yscale("log")
@@ -366,4 +371,21 @@ def summary_table(sweep_dir):
     parts = [f"Convergence orders, `{meta.get('case', d.name)}` (least squares on log-log against the native "
              f"t_c/20000 run of the same model; t_c = {meta.get('t_c', float('nan')):.4g} s):", "",
              orders_table(sweep_dir), "", "Run time:", "", cost_table(sweep_dir)]
+    return "\n".join(parts)
+
+
+def summary_markdown(sweep_dir):
+    """The work-precision section's text for one sweep: orders against the fine reference and against the
+    analytical values, the run times, and what was measured how."""
+    d, sweep, o, meta = _load(sweep_dir)
+    parts = [summary_table(sweep_dir)]
+    ana = orders_table(sweep_dir, against="analytical")
+    if ana:
+        parts += ["", "Orders against the analytical values (a plateau, order near 0, is the model's distance "
+                      "from the analytical solution: " +
+                  "; ".join(f"{k}: {v}" for k, v in (meta.get("analytical_basis") or {}).items()) + "):", "", ana]
+    if meta.get("cost"):
+        parts += ["", f"Cost: {meta['cost']}."]
+    for n in meta.get("notes") or []:
+        parts.append(f"- {n}")
     return "\n".join(parts)

@@ -1,0 +1,16 @@
+name: stability_friction_1000
+description: glass sphere on a glass plane, 1 m/s at 30 degrees, friction 1000 (sticks throughout); starts touching
+time: {dt: 7.067e-08, steps: 401}
+materials:
+  glass: {youngs_modulus: 7.0e10, poisson_ratio: 0.25, density: 2500}
+contact:
+  normal: hertz
+  damping: liggghts
+  tangential: proposed
+  restitution: 0.9
+  friction: 1000.0
+particles:
+  - {id: 1, material: glass, radius: 1.0e-3, position: [0, 0, 1.0e-3], velocity: [0.5, 0, -0.8660254037844386]}
+walls:
+  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: glass}
+output: {every: 1}

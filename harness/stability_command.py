@@ -1,0 +1,293 @@
+"""`harness stability [CASE.yaml ...] [--codes ...] [--models ...] [--out DIR] [--families FILE]`
+
+For each case (default: the families and cases of cases/stability/families.yaml;
+a family's base file given on the command line runs its whole family):
+
+1. predicts the critical time step (harness/critical_dt.py: Rayleigh time,
+   Hertz contact time at the largest impact speed, 2/omega of the damped
+   linear oscillator at the peak stiffness, normal and tangential; printed,
+   with which binds);
+2. runs every code:model over a ladder of dt/t_c from 1/50 (x 2^(1/3) a rung)
+   up to 4 times the largest predicted limit, each run lasting `periods` t_c
+   after the first touch (families.yaml); a fine native run of the same model
+   at t_c/1000 is the accuracy reference;
+3. classifies each run (harness/stability.py: accurate, inaccurate,
+   energy_growth, non_finite, crash) and reports the largest stable dt/t_c
+   against the predicted one.
+
+The reference codes stop a ladder after --reference-stop consecutive unstable
+rungs (default 2; the rungs above are `not_run`); the native runs every rung.
+
+Writes DIR/stability.csv (a row per run), DIR/predictions.csv (a row per case
+instance), DIR/limits.csv (per instance and code:model: observed against
+predicted) and DIR/map_CODE__MODEL.png. Default DIR: runs/stability.
+"""
+import math
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from harness import paths, stability
+from harness.critical_dt import predict
+from harness.execute import NATIVE_MODELS, RunSpec
+from harness.run_command import HarnessError
+from harness.runs import RunFormatError, load_run
+from harness.sweep_command import CODES, _split, execute_retry, offered, time_sets
+
+STABILITY_DIR = paths.CASES / "stability"
+FAMILIES_FILE = STABILITY_DIR / "families.yaml"
+SETTING_KEYS = ("tolerance", "energy_tolerance", "observables", "periods", "reference_fraction", "ladder")
+SHORT = {"accurate": "A", "inaccurate": "i", "energy_growth": "E", "non_finite": "N", "crash": "C",
+         "not_run": "."}
+
+
+def register(sub):
+    p = sub.add_parser("stability", help="critical time step: predicted and observed, per code and model",
+                       description=__doc__, formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+    p.add_argument("cases", nargs="*", type=Path)
+    p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated (default: all three)")
+    p.add_argument("--models", default=None,
+                   help="comma-separated tangential models (default: every native model but none)")
+    p.add_argument("--families", type=Path, default=FAMILIES_FILE, help=f"default {FAMILIES_FILE}")
+    p.add_argument("--reference-stop", type=int, default=2,
+                   help="reference codes: stop a ladder after this many consecutive unstable rungs (0: never)")
+    p.add_argument("--out", type=Path, help="output directory (default runs/stability)")
+    p.set_defaults(func=run)
+
+
+@dataclass
+class Instance:
+    name: str
+    case: Path
+    family: str = ""
+    parameter: str = ""
+    unit: str = ""
+    value: float = math.nan
+    sets: list = field(default_factory=list)
+    settings: dict = field(default_factory=dict)
+
+
+def _settings(defaults, *layers):
+    s = dict(defaults)
+    for layer in layers:
+        for k, v in (layer or {}).items():
+            if k in SETTING_KEYS:
+                s[k] = v
+    for k in ("tolerance", "energy_tolerance"):
+        s[k] = float(s.get(k, 0.02 if k == "tolerance" else 0.05))
+    s["observables"] = list(s.get("observables") or stability.DEFAULT_OBSERVABLES)
+    for o in s["observables"]:
+        if o not in stability.ACCURACY_OBSERVABLES:
+            raise HarnessError(f"unknown accuracy observable '{o}' (valid: {', '.join(stability.ACCURACY_OBSERVABLES)})")
+    s["periods"] = float(s.get("periods", 4))
+    s["reference_fraction"] = float(s.get("reference_fraction", 1000))
+    lad = s.get("ladder") or {}
+    if lad != "own":
+        lad = {"min": 0.02, "ratio": 2 ** (1 / 3), "beyond": 4.0, **(lad if isinstance(lad, dict) else {})}
+    s["ladder"] = lad
+    return s
+
+
+def _family_sets(fam, value):
+    key = fam["set"]
+    if fam.get("direction") is not None:
+        v = [value * float(c) for c in fam["direction"]]
+        return [f"{key}=[{','.join(repr(c) for c in v)}]"]
+    return [f"{key}={value!r}"]
+
+
+def instances(cases, families_file):
+    fam_doc = stability.load_families(families_file) if Path(families_file).exists() else \
+        {"defaults": {}, "families": {}, "cases": {}}
+    base = Path(families_file).parent
+    defaults = fam_doc["defaults"]
+    by_file = {}
+    for fname, fam in fam_doc["families"].items():
+        by_file[(base / fam["case"]).resolve()] = (fname, fam)
+    out = []
+    if not cases:
+        cases = [base / fam["case"] for fam in fam_doc["families"].values()] + \
+                [base / c for c in fam_doc["cases"]]
+    for case in cases:
+        case = Path(case)
+        if not case.exists():
+            raise HarnessError(f"{case}: no such case file")
+        hit = by_file.get(case.resolve())
+        if hit:
+            fname, fam = hit
+            s = _settings(defaults, fam)
+            for v in fam["values"]:
+                v = float(v)
+                out.append(Instance(f"{fname}={v:g}", case, fname, fam.get("parameter", fname), fam.get("unit", ""),
+                                    v, _family_sets(fam, v), s))
+        else:
+            own = fam_doc["cases"].get(case.name) or {}
+            out.append(Instance(case.stem, case, settings=_settings(defaults, own)))
+    return out
+
+
+def _prediction_row(inst, pred):
+    tc = pred.t_c
+    over = (lambda v: math.nan if v is None else v / tc)
+    return {"instance": inst.name, "case": str(inst.case), "family": inst.family or "single",
+            "parameter": inst.parameter, "unit": inst.unit, "value": inst.value,
+            "t_c": tc, "t_c_formula": pred.t_c_formula, "impact_speed": pred.impact_speed, "contact": pred.contact,
+            "touch_time": pred.touch_time, "dt_rayleigh": pred.dt_rayleigh, "dt_osc_normal": pred.dt_osc_normal,
+            "dt_osc_normal_damped": pred.dt_osc_normal_damped, "zeta_normal": pred.zeta_normal,
+            "dt_osc_tangential": pred.dt_osc_tangential, "dt_osc_tangential_damped": pred.dt_osc_tangential_damped,
+            "zeta_tangential": pred.zeta_tangential, "predicted": pred.predicted, "binding": pred.binding,
+            "predicted_integrator": pred.predicted_integrator, "binding_integrator": pred.binding_integrator,
+            "rayleigh_over_tc": over(pred.dt_rayleigh), "osc_normal_over_tc": over(pred.dt_osc_normal),
+            "osc_normal_damped_over_tc": over(pred.dt_osc_normal_damped),
+            "osc_tangential_over_tc": over(pred.dt_osc_tangential),
+            "osc_tangential_damped_over_tc": over(pred.dt_osc_tangential_damped),
+            "predicted_over_tc": over(pred.predicted), "predicted_integrator_over_tc": over(pred.predicted_integrator),
+            "tolerance": inst.settings["tolerance"], "energy_tolerance": inst.settings["energy_tolerance"]}
+
+
+def _ladder(inst, case, pred, T):
+    lad = inst.settings["ladder"]
+    if lad == "own":
+        return [(case.dt, case.steps)]
+    tc = pred.t_c
+    top = lad["beyond"] * max(v for v in (pred.dt_rayleigh, pred.dt_osc_normal_damped, pred.dt_osc_tangential_damped)
+                              if v is not None) / tc
+    rungs, f = [], float(lad["min"])
+    while f <= top * (1 + 1e-9):
+        dt = f * tc
+        rungs.append((dt, max(1, math.ceil(T / dt - 1e-9))))
+        f *= float(lad["ratio"])
+    return rungs
+
+
+def _run_one(inst, code, model, sets, tmp):
+    d = tmp / f"{code}__{model}"
+    try:
+        execute_retry(inst.case, RunSpec(code, model), sets, d)
+    except HarnessError as e:
+        msg = str(e).strip().splitlines()[0] if str(e).strip() else "failed"
+        where = "code" if ("exited with status" in msg or code == "native") else "adapter"
+        return None, f"{where}: {msg}"
+    try:
+        return load_run(d), ""
+    except (RunFormatError, ValueError) as e:
+        return None, f"unreadable output: {e}"
+
+
+def run(args):
+    from harness.work_precision import measure
+    from reference.resolved_case import resolve
+
+    codes = _split(args.codes, CODES, "code")
+    models = _split(args.models, NATIVE_MODELS, "model") if args.models else [m for m in NATIVE_MODELS if m != "none"]
+    insts = instances(args.cases, args.families)
+    out = args.out or (paths.REPO / "runs" / "stability")
+    out.mkdir(parents=True, exist_ok=True)
+    rows, preds, notes = [], [], []
+    t_start = time.perf_counter()
+    tmp_root = Path(tempfile.mkdtemp(prefix="demv_stability_"))
+    try:
+        for n_inst, inst in enumerate(insts, 1):
+            case = resolve(inst.case, inst.sets)
+            try:
+                pred = predict(case, until=math.inf if inst.family else None)
+            except ValueError as e:
+                notes.append(f"{inst.name}: {e}")
+                print(f"{inst.name}: {e} -- skipped", flush=True)
+                continue
+            tc = pred.t_c
+            T = case.steps * case.dt if inst.settings["ladder"] == "own" else \
+                pred.touch_time + inst.settings["periods"] * tc
+            preds.append(_prediction_row(inst, pred))
+            pr = preds[-1]
+            print(f"[{n_inst}/{len(insts)}] {inst.name}: t_c = {tc:.4g} s ({pred.t_c_formula}, v = "
+                  f"{pred.impact_speed:.3g} m/s); dt/t_c predicted: Rayleigh {pr['rayleigh_over_tc']:.3g}, "
+                  f"2/w_n {pr['osc_normal_over_tc']:.3g} (damped {pr['osc_normal_damped_over_tc']:.3g}), "
+                  f"2/w_t damped {pr['osc_tangential_damped_over_tc']:.3g}; binds {pred.binding}, "
+                  f"integrator {pred.binding_integrator}", flush=True)
+            ladder = _ladder(inst, case, pred, T)
+            normal = case.pair(0, 0).normal
+            dt_ref = tc / inst.settings["reference_fraction"]
+            n_ref = max(1, math.ceil(T / dt_ref))
+            dt_ref = T / n_ref
+            refs, ref_rise = {}, {}
+            for model in models:
+                sets = list(inst.sets) + time_sets(case, dt_ref, n_ref)
+                r, why = _run_one(inst, "native", model, sets, tmp_root / "ref")
+                if r is None:
+                    notes.append(f"{inst.name} native:{model}: the reference run failed ({why}): model skipped")
+                    continue
+                refs[model] = measure(r)
+                rise, _ = stability.energy_rise(r)
+                ref_rise[model] = 0.0 if rise is None else rise
+                shutil.rmtree(tmp_root / "ref", ignore_errors=True)
+            for code in codes:
+                for model in models:
+                    if model not in refs:
+                        continue
+                    why = offered(code, model, normal)
+                    if why:
+                        if code != "native" and n_inst == 1:
+                            notes.append(f"skipped {code}:{model}: {why}")
+                        continue
+                    classes, bad_run = [], 0
+                    for dt, steps in ladder:
+                        row = {"instance": inst.name, "case": str(inst.case), "family": inst.family or "single",
+                               "parameter": inst.parameter, "value": inst.value, "code": code, "model": model,
+                               "dt": dt, "dt_over_tc": dt / tc, "steps": steps,
+                               "reference_energy_rise": ref_rise[model]}
+                        if code != "native" and args.reference_stop and bad_run >= args.reference_stop:
+                            row.update({"class": "not_run", "error": math.nan, "worst": "", "energy_rise": math.nan,
+                                        "mechanical_rise": math.nan, "detail": "ladder stopped", "seconds": 0.0})
+                            rows.append(row)
+                            classes.append("not_run")
+                            continue
+                        t0 = time.perf_counter()
+                        sets = list(inst.sets) + time_sets(case, dt, steps)
+                        r, why = _run_one(inst, code, model, sets, tmp_root / "run")
+                        if r is None:
+                            a = stability.crashed(why) if not why.startswith("unreadable") else \
+                                stability.Assessment("non_finite", math.inf, "", math.nan, math.nan, why)
+                        else:
+                            a = stability.assess(r, refs[model], inst.settings["tolerance"],
+                                                 inst.settings["energy_tolerance"], inst.settings["observables"],
+                                                 ref_rise[model])
+                        shutil.rmtree(tmp_root / "run", ignore_errors=True)
+                        row.update({"class": a.cls, "error": a.error, "worst": a.worst, "energy_rise": a.energy_rise,
+                                    "mechanical_rise": a.mechanical_rise, "detail": a.detail,
+                                    "seconds": time.perf_counter() - t0})
+                        rows.append(row)
+                        classes.append(a.cls)
+                        bad_run = 0 if a.cls in stability.STABLE else bad_run + 1
+                    stable, first_bad, bad_cls, acc = stability.largest_stable(
+                        [(dt / tc, c) for (dt, _), c in zip(ladder, classes)])
+                    print(f"    {code}:{model:<30} {''.join(SHORT[c] for c in classes)}  stable to "
+                          f"{'-' if stable is None else f'{stable:.3g}'} t_c"
+                          + (f", {bad_cls} from {first_bad:.3g}" if first_bad is not None else "")
+                          + f" (predicted {pr['predicted_integrator_over_tc']:.3g})", flush=True)
+    finally:
+        shutil.rmtree(tmp_root, ignore_errors=True)
+    if not rows:
+        raise HarnessError("no stability run was made")
+    runs_df = pd.DataFrame(rows)
+    runs_df.to_csv(out / "stability.csv", index=False, float_format="%.8g")
+    pred_df = pd.DataFrame(preds)
+    pred_df.to_csv(out / "predictions.csv", index=False, float_format="%.8g")
+    limits = stability.limits_frame(runs_df, pred_df)
+    limits.to_csv(out / "limits.csv", index=False, float_format="%.6g")
+    maps = stability.make_maps(out)
+    print()
+    print("classes: A accurate, i inaccurate, E energy_growth, N non_finite, C crash, . not run; "
+          "rungs dt/t_c from the smallest up")
+    print(stability.summary_table(out))
+    print()
+    print(stability.limits_table(out))
+    for n in notes:
+        print(f"note: {n}")
+    print(f"wrote {out / 'stability.csv'}, predictions.csv, limits.csv and {len(maps)} maps "
+          f"[{time.perf_counter() - t_start:.0f} s]")
+    return 0
