@@ -3,7 +3,7 @@ import argparse
 import sys
 
 from harness import (baseline_command, compare_command, list_tests_command, replicas_command, report_command,
-                     run_command, verify_command)
+                     run_command, stability_command, sweep_command, verify_command)
 
 
 def main(argv=None):
@@ -16,6 +16,8 @@ def main(argv=None):
     baseline_command.register(sub)
     report_command.register(sub)
     compare_command.register(sub)
+    sweep_command.register(sub)
+    stability_command.register(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

@@ -7,21 +7,45 @@ first rule that applies in this order:
                  `detail` says which)
   non_finite     a NaN or inf anywhere in trajectory.csv, energy.csv,
                  contacts.csv or summary.json
-  energy_growth  the ledger total rises above E0 by more than the case's
-                 energy_tolerance beyond what the fine native run of the same
-                 model shows: rise - max(rise_ref, 0) > energy_tolerance with
-                 rise = max over the run of (total - E0) / |E0| (none of the
-                 cases has a source of energy). The reference's own rise is
-                 subtracted because the stock models' ledgers do not close at
-                 any dt (reference/README.md, model/README.md: the change of
-                 k_t with the displacement history held is not booked; measured
-                 6.7 % of E0 for lammps_mindlin in full stick at dt = t_c/50),
-                 which is a property of the model, not of the time step; both
-                 rises are in stability.csv
+  energy_growth  the run ends with more energy than it started with, by
+                 either of two criteria (none of the cases has a source of
+                 energy, and every case ends after its contacts have ended):
+                 ledger: the ledger total at the end exceeds E0 by more than
+                   the case's energy_tolerance beyond what the fine native run
+                   of the same model shows, rise - max(rise_ref, 0) >
+                   energy_tolerance with rise = (total_end - E0) / |E0|;
+                 mechanical: the kinetic + potential terms at the end exceed
+                   their initial sum by more than energy_tolerance |E0|.
+                 The second is needed because at a coarse dt the ledger books
+                 created energy as negative dissipation (measured: stiff family,
+                 proposed model, dt = 0.32 t_c: mechanical energy +42 % of E0 at
+                 the end, ledger total +2.9 %); the first catches energy the
+                 ledger cannot account for. `class_ledger` and
+                 `class_mechanical` give each criterion alone
   inaccurate     the largest error of the case's accuracy observables against
                  the fine native run of the same model (dt = t_c/1000) is above
                  the case's tolerance
   accurate       otherwise
+
+Why the end and not the maximum over the run: during a contact the discrete
+energy of velocity Verlet is not conserved even where it is stable (for the
+harmonic oscillator it swings by ~(omega dt)^2/4, unboundedly as omega dt -> 2),
+the overlap found at the first step of a contact stores up to 1/2 k (v dt)^2
+at once, and the ledger's own error is O(dt^2) at every step; the maximum
+therefore rises smoothly with dt and would make "energy growth" a ledger
+accuracy threshold (measured: the proposed model's ledger total peaks 5.8 % of
+E0 above E0 at dt = 0.2 t_c on the stiff family, ends 0.6 % above). Both
+maxima are in stability.csv (energy_rise_max, mechanical_rise_max).
+The reference's own rise is subtracted because the stock models' ledgers do
+not close at any dt (model/README.md: the change of k_t with the displacement
+history held is not booked), a property of the model, not of the time step.
+
+limits.csv gives the largest stable dt/t_c under the class and under each
+criterion alone. Energies are judged against E0: where the normal motion
+carries a small part of E0 (grazing incidence), a normal instability shows as
+inaccurate before it shows as energy growth; and energy the integrator creates
+in a damped contact shows as energy growth only once it exceeds what the
+damping removes (before that, as inaccurate).
 
 Accuracy observables (`accuracy_errors`), each through the comparator:
 post_velocity (final velocity of every particle, judged against the largest
@@ -43,7 +67,6 @@ import numpy as np
 import pandas as pd
 
 from harness.comparator import relative_error
-from harness.runs import ENERGY_TERMS
 
 CLASSES = ["accurate", "inaccurate", "energy_growth", "non_finite", "crash"]
 STABLE = ("accurate", "inaccurate")
@@ -56,16 +79,20 @@ DEFAULT_OBSERVABLES = ["post_velocity", "post_spin", "normal_restitution", "max_
 MECHANICAL = ["ke_trans", "ke_rot", "pe_grav", "pe_normal", "pe_tangential"]
 
 
-def classify(crashed, finite, energy_rise, energy_tolerance, error, tolerance, reference_rise=0.0):
+def classify(crashed, finite, energy_rise, energy_tolerance, error, tolerance, reference_rise=0.0,
+             mechanical_rise=None):
     """The class of one run (module docstring): crash > non_finite > energy_growth > inaccurate > accurate.
-    energy_rise: max (total - E0)/|E0| of the run, reference_rise that of the fine reference run (only its
-    positive part counts); error: the largest accuracy error (inf or nan count as above any tolerance)."""
+    energy_rise: (total_end - E0)/|E0| of the run (None: not judged), reference_rise that of the fine reference
+    run (only its positive part counts); mechanical_rise: (mechanical_end - mechanical_0)/|E0| (None: not
+    judged); error: the largest accuracy error (inf or nan count as above any tolerance)."""
     if crashed:
         return "crash"
     if not finite:
         return "non_finite"
     base = reference_rise if reference_rise is not None and reference_rise > 0.0 else 0.0
     if energy_rise is not None and not energy_rise - base <= energy_tolerance:
+        return "energy_growth"
+    if mechanical_rise is not None and not mechanical_rise <= energy_tolerance:
         return "energy_growth"
     if not error <= tolerance:
         return "inaccurate"
@@ -98,18 +125,21 @@ def non_finite_in(run):
     return bad
 
 
-def energy_rise(run):
-    """max over the run of (ledger total - E0) / |E0|, and the same for the mechanical energy
-    (kinetic + potential terms); (None, None) without an energy ledger."""
+def energy_rise(run, at="end"):
+    """(ledger total - E0) / |E0| and the same for the mechanical energy (kinetic + potential terms,
+    against their initial sum), at the end of the run (at="end") or the largest over the run (at="max");
+    (None, None) without an energy ledger."""
     e = run.energy
     if not len(e):
         return None, None
     e0 = float(e.total.iloc[0])
     if e0 == 0.0:
         return None, None
-    total = float(np.max(e.total.values - e0)) / abs(e0)
+    total = e.total.values - e0
     mech = e[MECHANICAL].sum(axis=1).values
-    return total, float(np.max(mech - mech[0])) / abs(e0)
+    mech = mech - mech[0]
+    pick = (lambda v: float(v[-1])) if at == "end" else (lambda v: float(np.max(v)))
+    return pick(total) / abs(e0), pick(mech) / abs(e0)
 
 
 def accuracy_errors(obs, ref, names=DEFAULT_OBSERVABLES):
@@ -140,26 +170,41 @@ class Assessment:
     cls: str
     error: float
     worst: str
-    energy_rise: float
-    mechanical_rise: float
+    energy_rise: float          # (total_end - E0) / |E0|
+    mechanical_rise: float      # (mechanical_end - mechanical_0) / |E0|
     detail: str
+    cls_mechanical: str = ""
+    energy_rise_max: float = math.nan
+    mechanical_rise_max: float = math.nan
+    cls_ledger: str = ""
+
+    def __post_init__(self):
+        self.cls_mechanical = self.cls_mechanical or self.cls
+        self.cls_ledger = self.cls_ledger or self.cls
+
+
+def _nan(x):
+    return math.nan if x is None else x
 
 
 def assess(run, ref_obs, tolerance, energy_tolerance, observables=DEFAULT_OBSERVABLES, reference_rise=0.0):
     """Classify a loaded run (harness.runs.Run) against the reference observables (work_precision.measure
-    of the fine run) and the fine run's energy rise."""
+    of the fine run) and the fine run's energy rise at its end."""
     from harness.work_precision import measure
 
     bad = non_finite_in(run)
     rise, mech = energy_rise(run)
+    rise_max, mech_max = energy_rise(run, at="max")
     if bad:
-        return Assessment("non_finite", math.inf, "", math.nan if rise is None else rise,
-                          math.nan if mech is None else mech, "non-finite values in " + ", ".join(bad))
+        return Assessment("non_finite", math.inf, "", _nan(rise), _nan(mech), "non-finite values in " + ", ".join(bad),
+                          "non_finite", _nan(rise_max), _nan(mech_max))
     errs = accuracy_errors(measure(run), ref_obs, observables)
     worst = max(errs, key=lambda k: (errs[k] if not math.isnan(errs[k]) else math.inf)) if errs else ""
     err = errs[worst] if errs else 0.0
-    cls = classify(False, True, rise, energy_tolerance, err, tolerance, reference_rise)
-    return Assessment(cls, err, worst, math.nan if rise is None else rise, math.nan if mech is None else mech, "")
+    cls = classify(False, True, rise, energy_tolerance, err, tolerance, reference_rise, mech)
+    cls_l = classify(False, True, rise, energy_tolerance, err, tolerance, reference_rise)
+    cls_m = classify(False, True, None, energy_tolerance, err, tolerance, mechanical_rise=mech)
+    return Assessment(cls, err, worst, _nan(rise), _nan(mech), "", cls_m, _nan(rise_max), _nan(mech_max), cls_l)
 
 
 def crashed(message):
@@ -202,11 +247,16 @@ def limits_frame(runs, pred):
     p = pred.set_index("instance")
     for (inst, code, model), g in runs.groupby(["instance", "code", "model"], sort=False):
         stable, bad, bad_cls, acc = largest_stable(list(zip(g.dt_over_tc, g["class"])))
+        stable_m, bad_m, bad_cls_m, _ = largest_stable(list(zip(g.dt_over_tc, g["class_mechanical"])))
+        stable_l = largest_stable(list(zip(g.dt_over_tc, g["class_ledger"])))[0]
         r = p.loc[inst]
         rows.append({"instance": inst, "case": r.case, "family": r.family, "parameter": r.parameter,
                      "value": r.value, "code": code, "model": model,
                      "largest_stable_dt_over_tc": stable, "first_unstable_dt_over_tc": bad,
                      "first_unstable_class": bad_cls, "largest_accurate_dt_over_tc": acc,
+                     "largest_stable_ledger_dt_over_tc": stable_l,
+                     "largest_stable_mechanical_dt_over_tc": stable_m, "first_unstable_mechanical_dt_over_tc": bad_m,
+                     "first_unstable_mechanical_class": bad_cls_m,
                      "smallest_rung": float(g.dt_over_tc.min()), "largest_rung": float(g.dt_over_tc.max()),
                      "predicted_dt_over_tc": r.predicted_over_tc, "binding": r.binding,
                      "predicted_integrator_dt_over_tc": r.predicted_integrator_over_tc,
@@ -231,12 +281,15 @@ def make_maps(stability_dir):
     if limits is None:
         limits = limits_frame(runs, pred)
     paths = []
-    fams = [f for f in ("stiff", "speed") if f in set(pred.family)]
-    singles = pred[~pred.family.isin(fams)]
+    all_fams = [f for f in ("stiff", "speed") if f in set(pred.family)]
     for (code, model), g in runs.groupby(["code", "model"], sort=False):
+        fams = [f for f in all_fams if f in set(g.family)]
+        singles = pred[~pred.family.isin(all_fams) & pred.instance.isin(set(g.instance))]
+        if not fams and not len(singles):
+            continue
         ncol = len(fams) + (1 if len(singles) else 0)
         widths = [1.0] * len(fams) + ([max(1.6, 0.16 * len(singles))] if len(singles) else [])
-        fig, axes = plt.subplots(1, ncol, figsize=(4.6 * sum(widths) + 1.0, 5.4), sharey=True,
+        fig, axes = plt.subplots(1, ncol, figsize=(max(12.0, 4.6 * sum(widths) + 1.0), 5.4), sharey=True,
                                  gridspec_kw={"width_ratios": widths}, squeeze=False)
         axes = axes[0]
         for ax, fam in zip(axes, fams):
@@ -252,8 +305,7 @@ def make_maps(stability_dir):
                 ax.plot(pf.value, pf.osc_tangential_damped_over_tc, "k:", lw=1.2, label="2/omega_t damped")
             lf = limits[(limits.code == code) & (limits.model == model) & (limits.family == fam)].sort_values("value")
             if len(lf):
-                ax.plot(lf.value, lf.largest_stable_dt_over_tc, color="#d62728", lw=2.0, alpha=0.6,
-                        drawstyle="default", label="largest stable (observed)")
+                ax.plot(lf.value, lf.largest_stable_dt_over_tc, color="#d62728", lw=2.0, alpha=0.6)
             ax.set_xscale("log")
             ax.set_yscale("log")
             par = pf.parameter.iloc[0] if len(pf) else fam
@@ -316,23 +368,29 @@ def summary_table(stability_dir):
     d, runs, pred, limits = _load(stability_dir)
     if limits is None:
         limits = limits_frame(runs, pred)
-    lines = ["| code:model | largest stable dt/t_c: min (case) | median | max | predicted 2/omega damped "
-             "(integrator, min over cases) | first unstable classes |", "|---|---|---|---|---|---|"]
+    lines = ["| code:model | largest stable dt/t_c: min (case) / median / max "
+             "| ledger criterion alone | mechanical criterion alone "
+             "| predicted integrator limit (min, median) | first unstable classes |", "|---|---|---|---|---|---|"]
+
+    def span(g, col):
+        s = g[col].astype(float)
+        if not s.notna().any():
+            return "-"
+        return f"{s.min():.3g} ({g.loc[s.idxmin(), 'instance']}) / {_fmt(s.median())} / {_fmt(s.max())}"
+
     for (code, model), g in limits.groupby(["code", "model"], sort=False):
-        s = g.largest_stable_dt_over_tc.astype(float)
-        if s.notna().any():
-            k = s.idxmin()
-            lo = f"{s.min():.3g} ({g.loc[k, 'instance']})"
-        else:
-            lo = "-"
         classes = ", ".join(f"{c} {n}" for c, n in g.first_unstable_class.value_counts().items())
-        lines.append(f"| {code}:{model} | {lo} | {_fmt(s.median())} | {_fmt(s.max())} | "
-                     f"{_fmt(g.predicted_integrator_dt_over_tc.min())} | {classes or 'none unstable'} |")
+        pi = g.predicted_integrator_dt_over_tc.astype(float)
+        lines.append(f"| {code}:{model} | {span(g, 'largest_stable_dt_over_tc')} | "
+                     f"{span(g, 'largest_stable_ledger_dt_over_tc')} | "
+                     f"{span(g, 'largest_stable_mechanical_dt_over_tc')} | {_fmt(pi.min())}, {_fmt(pi.median())} | "
+                     f"{classes or 'none unstable'} |")
     return "\n".join(lines)
 
 
 def limits_table(stability_dir, code_models=None):
-    """Markdown: per case instance, the predicted limits and the largest stable dt/t_c of each code:model."""
+    """Markdown: per case instance, the predicted limits and the largest stable dt/t_c of each code:model
+    (limits.csv has it per energy criterion too)."""
     d, runs, pred, limits = _load(stability_dir)
     if limits is None:
         limits = limits_frame(runs, pred)

@@ -241,8 +241,10 @@ def run(args):
                                "dt": dt, "dt_over_tc": dt / tc, "steps": steps,
                                "reference_energy_rise": ref_rise[model]}
                         if code != "native" and args.reference_stop and bad_run >= args.reference_stop:
-                            row.update({"class": "not_run", "error": math.nan, "worst": "", "energy_rise": math.nan,
-                                        "mechanical_rise": math.nan, "detail": "ladder stopped", "seconds": 0.0})
+                            row.update({"class": "not_run", "class_mechanical": "not_run", "class_ledger": "not_run",
+                                        "error": math.nan,
+                                        "worst": "", "energy_rise": math.nan, "mechanical_rise": math.nan,
+                                        "detail": "ladder stopped", "seconds": 0.0})
                             rows.append(row)
                             classes.append("not_run")
                             continue
@@ -257,18 +259,21 @@ def run(args):
                                                  inst.settings["energy_tolerance"], inst.settings["observables"],
                                                  ref_rise[model])
                         shutil.rmtree(tmp_root / "run", ignore_errors=True)
-                        row.update({"class": a.cls, "error": a.error, "worst": a.worst, "energy_rise": a.energy_rise,
-                                    "mechanical_rise": a.mechanical_rise, "detail": a.detail,
+                        row.update({"class": a.cls, "class_ledger": a.cls_ledger, "class_mechanical": a.cls_mechanical,
+                                    "error": a.error,
+                                    "worst": a.worst, "energy_rise": a.energy_rise,
+                                    "mechanical_rise": a.mechanical_rise, "energy_rise_max": a.energy_rise_max,
+                                    "mechanical_rise_max": a.mechanical_rise_max, "detail": a.detail,
                                     "seconds": time.perf_counter() - t0})
                         rows.append(row)
                         classes.append(a.cls)
                         bad_run = 0 if a.cls in stability.STABLE else bad_run + 1
                     stable, first_bad, bad_cls, acc = stability.largest_stable(
                         [(dt / tc, c) for (dt, _), c in zip(ladder, classes)])
-                    print(f"    {code}:{model:<30} {''.join(SHORT[c] for c in classes)}  stable to "
+                    print(f"    {code + ':' + model:<40} {''.join(SHORT[c] for c in classes)}  stable to "
                           f"{'-' if stable is None else f'{stable:.3g}'} t_c"
-                          + (f", {bad_cls} from {first_bad:.3g}" if first_bad is not None else "")
-                          + f" (predicted {pr['predicted_integrator_over_tc']:.3g})", flush=True)
+                          + (f" ({bad_cls} from {first_bad:.3g})" if first_bad is not None else "")
+                          + f"; predicted {pr['predicted_integrator_over_tc']:.3g}", flush=True)
     finally:
         shutil.rmtree(tmp_root, ignore_errors=True)
     if not rows:

@@ -25,11 +25,13 @@ output, and the minimum is kept:
     same script with `run 0` (start-up: reading the input, set-up), and
     wall_s_no_startup = wall_s - wall_s_zero_step (cpu_s_no_startup alike);
     loop_s: the code's own "Loop time" from its log (the time stepping
-    alone), as a check of wall_s_no_startup.
+    alone, min of the repeats).
   wall_s_dumped: the wall time of the run the errors come from, with every
     step written (native: engine with output; reference: the binary with dumps).
-The work-precision diagrams plot wall_s (native) / wall_s_no_startup
-(reference) on the left and wall_s_process / wall_s on the right.
+The work-precision diagrams plot wall_s (native) / loop_s (reference) on the
+left and wall_s_process / wall_s on the right: for a two-particle collision
+the zero-step difference is below the noise of the reference codes' ~0.4 s
+start-up, their loop time is not (work_precision._compute_time).
 
 Writes DIR/sweep.csv (a row per code, model, dt), DIR/orders.csv (fitted order
 per code, model, observable, against reference|analytical, with the fit range),
@@ -43,7 +45,6 @@ import re
 import resource
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -325,7 +326,8 @@ def run(args):
             "reference_uncertainty": ref_unc,
             "cost": "native: wall_s = engine wall_seconds, output only at the first and last step, ledger "
                     "compiled out; reference codes: binary wall time, dumps removed, wall_s_no_startup = "
-                    "wall_s - wall of the same input with run 0; all: min of the repeats"}
+                    "wall_s - wall of the same input with run 0, loop_s = the code's own loop time (plotted); "
+                    "all: min of the repeats"}
     (out / "meta.json").write_text(json.dumps(meta, indent=1, default=float))
     figs = work_precision.make_figures(out)
     print()

@@ -22,11 +22,11 @@ What is measured (harness sweep, sweep_command.py):
   the restitution e of the `liggghts` damping (exact for hooke, the design
   value for hertz), and 0 for the energy residual;
 * the convergence order per observable: least squares of log(err) on log(dt)
-  (`fit_order`) over the points whose error lies above the floor (ten times the
-  reference's estimated error, and 1e-13 for round-off) and below 0.1 (the
+  (`fit_order`) over the points whose error lies above the floor (three times
+  the reference's estimated error, and 1e-13 for round-off) and below 0.1 (the
   pre-asymptotic range is left out); the fit range is reported with it, and the
-  slope between the two finest points (`local_slope_fine`), which shows a
-  plateau as a slope near 0.
+  slope between the two finest points above the floor (`local_slope_fine`),
+  which shows a plateau as a slope near 0.
 """
 import json
 import math
@@ -58,8 +58,9 @@ SCALARS = ["normal_restitution", "tangential_restitution", "rebound_angle_deg", 
 ROUNDOFF_FLOOR = 1e-13
 #: errors above this are pre-asymptotic: they do not enter a fit
 FIT_MAX_ERROR = 0.1
-#: the fit floor is this many times the reference's own estimated error
-REFERENCE_FLOOR_FACTOR = 10.0
+#: the fit floor is this many times the reference's own estimated error (a first-order quantity has at
+#: t_c/2000 ten times the error of the t_c/20000 reference: a factor 3 keeps that point, biased by ~10 %)
+REFERENCE_FLOOR_FACTOR = 3.0
 #: a slope between the two finest points below this (in magnitude) is a plateau
 PLATEAU_SLOPE = 0.3
 
@@ -189,6 +190,12 @@ def local_slope(x, err):
     return float((math.log10(es[1]) - math.log10(es[0])) / (math.log10(xs[1]) - math.log10(xs[0])))
 
 
+def _above(x, err, floor):
+    x, e = np.asarray(x, float), np.asarray(err, float)
+    keep = np.isfinite(e) & (e > floor)
+    return x[keep], e[keep]
+
+
 def orders(sweep, reference_uncertainty):
     """Rows of orders.csv from the sweep table. reference_uncertainty: {model: {observable: err}}."""
     rows = []
@@ -206,10 +213,21 @@ def orders(sweep, reference_uncertainty):
                              "order": f.order, "r2": f.r2, "n_points": f.n,
                              "fit_dt_over_tc_min": f.x_min, "fit_dt_over_tc_max": f.x_max,
                              "fit_floor": floor, "reference_uncertainty": unc,
-                             "local_slope_fine": local_slope(g.dt_over_tc.values, g[col].values),
+                             "local_slope_fine": local_slope(*_above(g.dt_over_tc.values, g[col].values, floor)),
                              "error_finest": float(g[col].values[0]), "error_coarsest": float(g[col].values[-1]),
                              "intercept_log10": f.intercept})
     return pd.DataFrame(rows)
+
+
+def refit(sweep_dir):
+    """Recomputes DIR/orders.csv from DIR/sweep.csv and DIR/meta.json (e.g. after a change of the fit
+    rules); returns the table."""
+    d = Path(sweep_dir)
+    sweep = pd.read_csv(d / "sweep.csv")
+    meta = json.loads((d / "meta.json").read_text())
+    o = orders(sweep, meta.get("reference_uncertainty") or {})
+    o.to_csv(d / "orders.csv", index=False, float_format="%.6g")
+    return o
 
 
 # ----------------------------------------------------------------------------- figures
@@ -242,9 +260,20 @@ def _positive(v):
     return np.where(np.isfinite(v) & (v > 0), v, np.nan)
 
 
-def make_figures(sweep_dir):
+def _compute_time(g):
+    """The reference codes' run time without start-up that the diagrams plot: the code's own loop time
+    (loop_s) where the log gave it, else wall_s - wall_s_zero_step. The zero-step difference is kept in
+    sweep.csv; for a two-particle collision it is below the noise of the ~0.4 s start-up (measured:
+    loop time 1.5 ms for 4682 LAMMPS steps, zero-step differences between -3 and +7 ms)."""
+    if "loop_s" in g and np.isfinite(g.loop_s.values.astype(float)).all():
+        return g.loop_s
+    return g.wall_s_no_startup
+
+
+def make_figures(sweep_dir, observables=None):
     """Work-precision diagrams (error against run time, log-log; left without the start-up, right with it)
-    and error against dt/t_c with the fitted slope, one PNG per observable. Returns the PNG paths."""
+    and error against dt/t_c with the fitted slope, one PNG each per observable (default: all of
+    OBSERVABLE_NAMES). Returns the PNG paths."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -255,23 +284,24 @@ def make_figures(sweep_dir):
     paths = []
     labels = dict(OBSERVABLES)
     pairs = list(dict.fromkeys(zip(sweep.code, sweep.model)))
-    for name in OBSERVABLE_NAMES:
+    for name in observables or OBSERVABLE_NAMES:
         col = f"err_ref_{name}"
         if col not in sweep or not np.isfinite(_positive(sweep[col])).any():
             continue
-        # ---- work-precision
+        # ---- work-precision (the energy residual: its own value, the error against the exact 0)
+        wcol = "err_ana_energy_residual" if name == "energy_residual" and "err_ana_energy_residual" in sweep else col
         fig, axes = plt.subplots(1, 2, figsize=(13.0, 5.0), sharey=True)
         for code, model in pairs:
             g = sweep[(sweep.code == code) & (sweep.model == model)].sort_values("dt")
             st = _style(code, model)
-            t_compute = g.wall_s if code == "native" else g.wall_s_no_startup
+            t_compute = g.wall_s if code == "native" else _compute_time(g)
             t_total = g.wall_s_process if code == "native" else g.wall_s
             for ax, tt in zip(axes, (t_compute, t_total)):
-                ax.plot(_positive(tt), _positive(g[col]), label=f"{code}:{model}", **st)
+                ax.plot(_positive(tt), _positive(g[wcol]), label=f"{code}:{model}", **st)
         axes[0].set_xlabel("run time without start-up [s]\n(native: engine wall_seconds; "
-                           "LIGGGHTS/LAMMPS: wall - wall of a zero-step run)")
+                           "LIGGGHTS/LAMMPS: the code's loop time)")
         axes[1].set_xlabel("run time with start-up [s]\n(process wall time, min of the repeats)")
-        axes[0].set_ylabel(f"error vs native t_c/20000 run of the same model")
+        axes[0].set_ylabel("max |residual| / E0" if wcol != col else "error vs native t_c/20000 run of the same model")
         for ax in axes:
             ax.set_xscale("log")
             ax.set_yscale("log")
@@ -286,9 +316,9 @@ def make_figures(sweep_dir):
         paths.append(p)
         # ---- error against dt with the fitted slope
         has_ana = f"err_ana_{name}" in sweep and np.isfinite(_positive(sweep[f"err_ana_{name}"])).any()
-        ncols = 2 if has_ana else 1
-        fig, axes = plt.subplots(1, ncols, figsize=(6.5 * ncols + 3.0, 5.0), squeeze=False)
-        for ax, against, pre in zip(axes[0], ("reference", "analytical"), ("err_ref_", "err_ana_")):
+        nrows = 2 if has_ana else 1
+        fig, axes = plt.subplots(nrows, 1, figsize=(11.5, 4.4 * nrows + 0.6), squeeze=False)
+        for ax, against, pre in zip(axes[:, 0], ("reference", "analytical"), ("err_ref_", "err_ana_")):
             c = pre + name
             for code, model in pairs:
                 g = sweep[(sweep.code == code) & (sweep.model == model)].sort_values("dt")
@@ -316,9 +346,9 @@ def make_figures(sweep_dir):
                          fontsize=9)
             if against == "reference":
                 ax.set_ylabel("error")
-            ax.legend(fontsize=7, loc="best", frameon=False)
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
         fig.suptitle(f"{case}: {labels[name]} error against dt (shaded: least-squares fit, p = order)", fontsize=11)
-        fig.tight_layout(rect=(0, 0, 1, 0.95))
+        fig.tight_layout(rect=(0, 0, 1, 0.96))
         p = d / f"dt_{name}.png"
         fig.savefig(p, dpi=100)
         plt.close(fig)
@@ -327,7 +357,8 @@ def make_figures(sweep_dir):
 
 
 def orders_table(sweep_dir, against="reference"):
-    """Markdown: fitted order per code:model (rows) and observable (columns); '-' when no fit."""
+    """Markdown: fitted order per code:model (rows) and observable (columns); '-' when no fit; a plateau
+    (slope between the two finest points below PLATEAU_SLOPE) is marked with the finest error."""
     d, sweep, o, meta = _load(sweep_dir)
     if not len(o):
         return ""
@@ -342,6 +373,9 @@ def orders_table(sweep_dir, against="reference"):
             r = g[g.observable == n]
             if not len(r) or not np.isfinite(r.order.iloc[0]):
                 cells.append("-")
+            elif not abs(r.local_slope_fine.iloc[0]) >= PLATEAU_SLOPE:
+                plateau = f"plateau {r.error_finest.iloc[0]:.1e}"
+                cells.append(plateau if against == "analytical" else f"{r.order.iloc[0]:.2f} ({plateau})")
             else:
                 cells.append(f"{r.order.iloc[0]:.2f}")
         lines.append(f"| {code}:{model} | " + " | ".join(cells) + " |")
@@ -349,19 +383,25 @@ def orders_table(sweep_dir, against="reference"):
 
 
 def cost_table(sweep_dir):
-    """Markdown: per code:model, the run time at the coarsest and finest dt (without and with start-up)."""
+    """Markdown: per code:model, the run time without and with start-up at the coarsest and the finest dt,
+    the CPU time, and for the reference codes the zero-step run and the difference to it."""
     d, sweep, o, meta = _load(sweep_dir)
-    lines = ["| code:model | wall s, dt=t_c/10 (no start-up / total) | wall s, dt=t_c/2000 (no start-up / total) "
-             "| cpu s at t_c/2000 |", "|---|---|---|---|"]
+    lines = ["| code:model | steps (coarsest / finest) | s without start-up, coarsest / finest | s total, coarsest / "
+             "finest | cpu s, finest | zero-step run s | total - zero-step s, finest |",
+             "|---|---|---|---|---|---|---|"]
     for (code, model), g in sweep.groupby(["code", "model"], sort=False):
         g = g.sort_values("dt")
         fine, coarse = g.iloc[0], g.iloc[-1]
-
-        def pair(r):
-            a = r.wall_s if code == "native" else r.wall_s_no_startup
-            b = r.wall_s_process if code == "native" else r.wall_s
-            return f"{a:.3g} / {b:.3g}"
-        lines.append(f"| {code}:{model} | {pair(coarse)} | {pair(fine)} | {fine.cpu_s:.3g} |")
+        comp = g.wall_s if code == "native" else _compute_time(g)
+        tot = g.wall_s_process if code == "native" else g.wall_s
+        zero = "-" if code == "native" else f"{fine.wall_s_zero_step:.3g}"
+        diff = "-" if code == "native" else f"{fine.wall_s_no_startup:.2g}"
+        lines.append(f"| {code}:{model} | {int(coarse.steps)} / {int(fine.steps)} | {comp.iloc[-1]:.3g} / "
+                     f"{comp.iloc[0]:.3g} | {tot.iloc[-1]:.3g} / {tot.iloc[0]:.3g} | {fine.cpu_s:.3g} | {zero} | "
+                     f"{diff} |")
+    lines += ["", "Without start-up: native, the engine's wall_seconds (no output but the first and last step, "
+                  "ledger compiled out); LIGGGHTS/LAMMPS, the code's own loop time (their inputs without dumps). "
+                  "Total: the process wall time. All: the minimum of the repeats."]
     return "\n".join(lines)
 
 
