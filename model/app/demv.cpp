@@ -33,27 +33,38 @@ int usage_error(const std::string& why) {
   return 2;
 }
 
-int cmd_run(const std::vector<std::string>& args) {
+/// CASE.yaml [--set key.path=value ...] [--out DIR] (--out only where `accepts_out`).
+struct CaseArguments {
   std::string file;
   std::vector<std::string> overrides;
   std::string out;
+};
+
+/// Empty on success, else what is wrong with the command line.
+std::string parse_case_arguments(const std::vector<std::string>& args, bool accepts_out, CaseArguments& a) {
   for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set" || args[k] == "--out") {
-      if (k + 1 >= args.size()) return usage_error(args[k] + " needs a value");
+    if (args[k] == "--set" || (accepts_out && args[k] == "--out")) {
+      if (k + 1 >= args.size()) return args[k] + " needs a value";
       if (args[k] == "--set") {
-        overrides.push_back(args[k + 1]);
+        a.overrides.push_back(args[k + 1]);
       } else {
-        out = args[k + 1];
+        a.out = args[k + 1];
       }
       ++k;
-    } else if (file.empty()) {
-      file = args[k];
+    } else if (a.file.empty()) {
+      a.file = args[k];
     } else {
-      return usage_error("unexpected argument '" + args[k] + "'");
+      return "unexpected argument '" + args[k] + "'";
     }
   }
-  if (file.empty()) return usage_error("run needs a case file");
-  const Case c = load_case(file, overrides);
+  return a.file.empty() ? "needs a case file" : "";
+}
+
+int cmd_run(const std::vector<std::string>& args) {
+  CaseArguments a;
+  if (const std::string why = parse_case_arguments(args, true, a); !why.empty()) return usage_error("run: " + why);
+  const std::string& out = a.out;
+  const Case c = load_case(a.file, a.overrides);
   const fs::path dir = out.empty() ? fs::path("runs") / c.name : fs::path(out);
   const CaseRun r = run_case(c, dir);
   std::printf("%s: %s, %ld steps of %.6g s, %zu contact episode(s), %.3f s -> %s\n", c.name.c_str(),
@@ -70,20 +81,10 @@ int cmd_run(const std::vector<std::string>& args) {
 /// The case after overrides and validation, with the numbers derived from it,
 /// so that every other tool reads a case exactly as the native runner does.
 int cmd_resolve(const std::vector<std::string>& args) {
-  std::string file;
-  std::vector<std::string> overrides;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set") {
-      if (k + 1 >= args.size()) return usage_error("--set needs a value");
-      overrides.push_back(args[++k]);
-    } else if (file.empty()) {
-      file = args[k];
-    } else {
-      return usage_error("unexpected argument '" + args[k] + "'");
-    }
-  }
-  if (file.empty()) return usage_error("resolve needs a case file");
-  const Case c = load_case(file, overrides);
+  CaseArguments a;
+  if (const std::string why = parse_case_arguments(args, false, a); !why.empty())
+    return usage_error("resolve: " + why);
+  const Case c = load_case(a.file, a.overrides);
   std::cout << resolved_case_json(c);
   return 0;
 }
