@@ -18,20 +18,14 @@ LAMMPS_BY_NORMAL = {"hooke": ["lammps_linear_history"],
                               "lammps_mindlin_rescale_force"]}
 
 
-def normal_law(case):
-    from reference.resolved_case import resolve
-
-    return resolve(case, []).pair(0, 0).normal
-
-
 def code_models(code, normal):
     if code == "lammps":
         return LAMMPS_BY_NORMAL[normal]
     return CODE_MODELS[code]
 
 
-def plan(case, codes=("native", "liggghts", "lammps"), models=None):
-    normal = normal_law(case)
+def plan(normal, codes=("native", "liggghts", "lammps"), models=None):
+    """The runs of a case whose normal law is `normal` (hooke | hertz)."""
     specs = []
     for code in codes:
         if code == "native":

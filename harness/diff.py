@@ -54,13 +54,9 @@ def _contact_force_errors(a: Run, b: Run):
     return out
 
 
-def contact_steps(run: Run):
-    """(first, last) step of each contact (i, j) in contacts.csv."""
-    c = run.contacts
-    if not len(c):
-        return {}
-    g = c.groupby(["i", "j"]).step
-    return {(int(i), int(j)): (int(lo), int(hi)) for (i, j), lo, hi in zip(g.min().index, g.min(), g.max())}
+def contact_steps(contacts):
+    """The steps at which each contact (i, j) of a contacts.csv table is listed."""
+    return {(int(i), int(j)): frozenset(g["step"].astype(int)) for (i, j), g in contacts.groupby(["i", "j"])}
 
 
 def diff_runs(a: Run, b: Run):
@@ -71,7 +67,7 @@ def diff_runs(a: Run, b: Run):
     f = _contact_force_errors(a, b)
     if f:
         d["max_rel_fn"], d["max_rel_ft"] = f["fn"], f["ft"]
-    sa, sb = contact_steps(a), contact_steps(b)
+    sa, sb = contact_steps(a.contacts), contact_steps(b.contacts)
     d["contact_steps_equal"] = sa == sb
     if len(al.energy_a) and len(al.energy_b):
         e0 = abs(float(al.energy_a.total.iloc[0]))

@@ -1,15 +1,13 @@
 """One case, end to end: its runs, its oracles, its verified numbers and
 their baseline."""
-import json
-import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from harness import baseline, case_runs, paths
+from harness import baseline, case_runs
 from harness.checks import evaluate
 from harness.numbers import run_numbers
 from harness.oracles import load_oracles
-from harness.run_command import HarnessError
+from reference.resolved_case import resolve
 
 
 @dataclass
@@ -37,19 +35,13 @@ class CaseResult:
         return not self.failed_checks and not self.baseline_messages and not self.run_errors
 
 
-def resolve_json(case):
-    proc = subprocess.run([str(paths.DEMV), "resolve", str(case)], capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise HarnessError(proc.stderr.strip())
-    return json.loads(proc.stdout)
-
-
 def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models=None, progress=None,
              with_baseline=True):
     case = Path(case)
     oracles = load_oracles(case)
-    resolved = resolve_json(case)
-    specs = case_runs.plan(case, codes, models)
+    rc = resolve(case, [])
+    resolved = rc.raw  # demv resolve's JSON
+    specs = case_runs.plan(rc.pair(0, 0).normal, codes, models)
     runs = case_runs.run_all(case, specs, out_dir, progress=progress)
     numbers = {}
     for label, run in runs.items():

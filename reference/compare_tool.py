@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from harness.comparator import relative_error
+from harness.diff import contact_steps
 
 
 def _read(path):
@@ -28,10 +29,6 @@ def _rel(a, b, scale):
     if a.size == 0:
         return 0.0
     return float(np.max(relative_error(a, b, scale=scale if scale > 0.0 else 1.0)))
-
-
-def _contact_steps(df):
-    return {(int(i), int(j)): frozenset(g["step"].astype(int)) for (i, j), g in df.groupby(["i", "j"])}
 
 
 def _ranges(steps, stride=1):
@@ -70,7 +67,7 @@ def compare_runs(ref_dir, nat_dir, detail=False):
             scale = float(np.abs(b).max())
         out[q] = _rel(a, b, scale)
     cr, cn = _read(ref_dir / "contacts.csv"), _read(nat_dir / "contacts.csv")
-    sr, sn = _contact_steps(cr), _contact_steps(cn)
+    sr, sn = contact_steps(cr), contact_steps(cn)
     out["contact_steps_equal"] = sr == sn
     steps = np.unique(tn["step"].to_numpy())
     stride = int(np.diff(steps).min()) if len(steps) > 1 else 1
