@@ -1,0 +1,264 @@
+// contact_book.h — what happens to a contact after its forces are known: its
+// record from first touch to separation, the contact samples of the step and
+// the energy ledger (model/MODEL.md §5). Written once, hosted by the stepper
+// (forces from the kernel) and by the replay of a reference code's run
+// (forces recovered from the code's dumps), so both book the same way.
+//
+// Per contact and evaluation (book):
+//   pe_normal     += U(delta)                      (the normal slot's potential)
+//   pe_tangential += |F_e|^2 / (2 k_t)
+//   coupling      += -|F_prev|^2/2 (1/k_t - 1/k_t,prev)          (history update steps)
+//   diss_friction += -1/2 (F_start + F_e) . (v_t dt - ds_el)      (tangential_ledger.h)
+// A contact not evaluated in a pass has separated (end_broken):
+//   lost_at_separation += |F_prev|^2/(2 k_t,prev) - 1/2 F_prev . (v_t dt)
+//   (the spring's energy less the work its last force still does until the
+//   next half kick of velocity Verlet), and the last viscous power counts half
+//   a step more. Viscous power P = -F_visc . v_c with the full-step velocities,
+//   trapezoidal rule (book_viscous); state energies from the full step
+//   (update_state_energy).
+// Episode times are the zero crossings of the overlap, interpolated linearly
+// between the steps on either side.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "../kernel/contact_frame.h"
+#include "../kernel/energy_ledger.h"
+#include "../kernel/normal_force.h"
+#include "../kernel/tangential_ledger.h"
+#include "../kernel/tangential_slot.h"
+#include "features.h"
+#include "observer.h"
+#include "scene.h"
+
+namespace demv {
+
+template <std::size_t HistorySize, unsigned F>
+class ContactBook {
+  static constexpr bool kUseLedger = has(F, kLedger);
+  static constexpr bool kUseRotation = has(F, kRotation);
+
+  struct PendingViscous {
+    Vec3 n = Vec3::Zero();
+    ContactArms arms;
+    double f_normal = 0.0;  // applied normal damping force along n
+    Vec3 f_tangential = Vec3::Zero();
+    double power_normal = 0.0;  // viscous power at the last full step
+    double power_tangential = 0.0;
+  };
+
+ public:
+  struct Record {
+    std::array<double, HistorySize> history{};
+    Vec3 f_prev = Vec3::Zero();  // elastic tangential force at the last step's end
+    double kt_prev = 0.0;
+    double last_overlap = 0.0;
+    long seen = -1;  // pass in which the contact was last evaluated
+    std::size_t episode = 0;
+    PendingViscous pending;
+  };
+
+  explicit ContactBook(Scene& scene) : s_(scene) {}
+
+  /// A new force evaluation of every contact starts.
+  void begin_pass() {
+    ++pass_;
+    samples_.clear();
+    pe_normal_pass_ = 0.0;
+    pe_tangential_pass_ = 0.0;
+  }
+
+  /// The record of contact (i, j) (j < 0: wall -1 - j), opened at its first touch.
+  Record& touch(std::size_t i, long j, double overlap, double time, bool update_history) {
+    auto [it, inserted] = contacts_.try_emplace(key(i, j));
+    Record& rec = it->second;
+    if (inserted) {
+      ContactEpisode e;
+      e.i = s_.particles[i].id;
+      e.j = j < 0 ? static_cast<int>(j) : s_.particles[static_cast<std::size_t>(j)].id;
+      e.start_time = time;
+      if (update_history) {
+        const double before = overlap_at(i, j, 1.0);
+        if (before <= 0.0) e.start_time = crossing_time(time, before, overlap_at(i, j, 0.0));
+      }
+      rec.episode = episodes_.size();
+      episodes_.push_back(e);
+      open_keys_.push_back({i, j});
+    }
+    rec.seen = pass_;
+    rec.last_overlap = overlap;
+    return rec;
+  }
+
+  /// Books one evaluated contact: ledger terms, episode extremes, the sample.
+  void book(Record& rec, std::size_t i, long j, const ContactFrame& frame, const ContactArms& arms,
+            const NormalResult& nr, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+    if constexpr (kUseLedger) {
+      pe_normal_pass_ += nr.potential;
+      pe_tangential_pass_ += spring_energy(to.f_elastic, nr.kt);
+      if (update_history) {
+        ledger_.coupling += coupling_increment(rec.f_prev.squaredNorm(), rec.kt_prev, nr.kt);
+        ledger_.diss_friction += friction_increment(to.f_start, to.f_elastic, vt, s_.dt, nr.kt);
+      }
+      rec.f_prev = to.f_elastic;
+      rec.kt_prev = nr.kt;
+      PendingViscous& pv = rec.pending;
+      pv.n = frame.n;
+      pv.arms = arms;
+      pv.f_normal = nr.f_damping;
+      pv.f_tangential = to.f_viscous;
+    } else {
+      (void)arms;
+      (void)vt;
+      (void)update_history;
+    }
+    ContactEpisode& e = episodes_[rec.episode];
+    e.max_overlap = std::max(e.max_overlap, frame.overlap);
+    e.max_normal_force = std::max(e.max_normal_force, nr.f_total);
+
+    ContactSample cs;
+    cs.i = s_.particles[i].id;
+    cs.j = j < 0 ? static_cast<int>(j) : s_.particles[static_cast<std::size_t>(j)].id;
+    cs.overlap = frame.overlap;
+    cs.fn = nr.f_total;
+    cs.ft = to.force;
+    cs.fe = to.f_elastic;
+    cs.lambda = to.lambda;
+    cs.state = to.state;
+    samples_.push_back(cs);
+  }
+
+  /// Contacts not evaluated in this pass have separated: their history is
+  /// dropped, the spring energy it held booked as lost_at_separation.
+  /// Particle velocities are those of the force evaluation (half step).
+  void end_broken(double time) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < open_keys_.size(); ++k) {
+      const auto [i, j] = open_keys_[k];
+      auto it = contacts_.find(key(i, j));
+      Record& rec = it->second;
+      if (rec.seen == pass_) {
+        open_keys_[kept++] = open_keys_[k];
+        continue;
+      }
+      if constexpr (kUseLedger) {
+        const Vec3 du = s_.dt * tangential_velocity(i, j, rec.pending);
+        ledger_.lost_at_separation += spring_energy(rec.f_prev, rec.kt_prev) - 0.5 * rec.f_prev.dot(du);
+        ledger_.diss_normal += 0.5 * s_.dt * rec.pending.power_normal;
+        ledger_.diss_tangential += 0.5 * s_.dt * rec.pending.power_tangential;
+      }
+      episodes_[rec.episode].end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
+      contacts_.erase(it);
+    }
+    open_keys_.resize(kept);
+  }
+
+  /// Viscous power of this step's forces with the full-step velocities,
+  /// integrated by the trapezoidal rule (nothing is booked at set-up).
+  void book_viscous(bool setup) {
+    if constexpr (!kUseLedger) return;
+    const Vec3 zero = Vec3::Zero();
+    const double half_dt = 0.5 * s_.dt;
+    for (const auto& [i, j] : open_keys_) {
+      PendingViscous& pv = contacts_.find(key(i, j))->second.pending;
+      const Particle& pi = s_.particles[i];
+      const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
+      const double p_normal = -pv.f_normal * vr.dot(pv.n);
+      const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
+      if (!setup) {
+        ledger_.diss_normal += half_dt * (pv.power_normal + p_normal);
+        ledger_.diss_tangential += half_dt * (pv.power_tangential + p_tangential);
+      }
+      pv.power_normal = p_normal;
+      pv.power_tangential = p_tangential;
+    }
+  }
+
+  /// Kinetic, gravitational and spring energies of the full step.
+  void update_state_energy() {
+    if constexpr (!kUseLedger) return;
+    double ke_t = 0.0, ke_r = 0.0, pe_g = 0.0;
+    for (const Particle& p : s_.particles) {
+      ke_t += 0.5 * p.mass * p.v.squaredNorm();
+      if constexpr (kUseRotation) ke_r += 0.5 * p.inertia() * p.w.squaredNorm();
+      if constexpr (has(F, kGravity)) pe_g -= p.mass * s_.gravity.dot(p.x);
+    }
+    ledger_.ke_trans = ke_t;
+    ledger_.ke_rot = ke_r;
+    ledger_.pe_grav = pe_g;
+    ledger_.pe_normal = pe_normal_pass_;
+    ledger_.pe_tangential = pe_tangential_pass_;
+  }
+
+  void publish(StepObserver& observer, long step) const {
+    StepView view;
+    view.step = step;
+    view.time = static_cast<double>(step) * s_.dt;
+    view.particles = s_.particles;
+    view.contacts = samples_;
+    view.ledger = kUseLedger ? &ledger_ : nullptr;
+    observer.on_step(view);
+  }
+
+  RunResult result() const {
+    RunResult r;
+    r.episodes = episodes_;
+    r.ledger = kUseLedger;
+    r.features = F;
+    if constexpr (kUseLedger) r.final_ledger = ledger_;
+    return r;
+  }
+
+ private:
+  static std::uint64_t key(std::size_t i, long j) {
+    return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(static_cast<std::int32_t>(j));
+  }
+
+  /// Overlap of pair (i, j) `back` steps earlier, from x(t - back dt) = x(t) - back dt v
+  /// (exact one step back while v holds the half-step velocity of force time).
+  double overlap_at(std::size_t i, long j, double back) const {
+    const Particle& pi = s_.particles[i];
+    const Vec3 xi = pi.x - back * s_.dt * pi.v;
+    if (j < 0) {
+      const Wall& w = s_.walls[static_cast<std::size_t>(-j - 1)];
+      return pi.radius - (xi - w.point).dot(w.normal);
+    }
+    const Particle& pj = s_.particles[static_cast<std::size_t>(j)];
+    return pi.radius + pj.radius - (xi - (pj.x - back * s_.dt * pj.v)).norm();
+  }
+
+  /// Time at which the overlap crossed zero between the previous step and this one.
+  double crossing_time(double time, double before, double now) const {
+    return time - s_.dt + s_.dt * before / (before - now);
+  }
+
+  /// Relative tangential velocity at contact (i, j) with the current particle
+  /// velocities and the contact geometry of the last evaluation.
+  Vec3 tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
+    const Vec3 zero = Vec3::Zero();
+    const Particle& pi = s_.particles[i];
+    const bool wall = j < 0;
+    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
+    const Vec3 vr = pi.v - (wall ? zero : pj->v);
+    Vec3 wr = zero;
+    if constexpr (kUseRotation) wr = pv.arms.velocity_i * pi.w + (wall ? zero : Vec3(pv.arms.velocity_j * pj->w));
+    return (vr - vr.dot(pv.n) * pv.n) - wr.cross(pv.n);
+  }
+
+  Scene& s_;
+  std::unordered_map<std::uint64_t, Record> contacts_;
+  std::vector<std::pair<std::size_t, long>> open_keys_;  // contacts in order of first touch
+  std::vector<ContactSample> samples_;
+  std::vector<ContactEpisode> episodes_;
+  EnergyLedger ledger_;
+  double pe_normal_pass_ = 0.0;
+  double pe_tangential_pass_ = 0.0;
+  long pass_ = 0;
+};
+
+}  // namespace demv
