@@ -6,7 +6,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness.run_command import HarnessError
+from harness.core.errors import HarnessError
 
 from .input_common import INPUT_FILE, LOG_FILE, SCREEN_FILE
 

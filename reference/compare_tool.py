@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness.comparator import relative_error
-from harness.diff import contact_steps
+from harness.analysis.comparator import relative_error
+from harness.analysis.diff import contact_steps
 
 
 def _read(path):

@@ -2,7 +2,7 @@
 import math
 from dataclasses import dataclass
 
-from harness.run_command import HarnessError
+from harness.core.errors import HarnessError
 
 ATOMS_DUMP = "atoms.dump"
 PAIRS_DUMP = "pairs.dump"

@@ -69,7 +69,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
-from harness.run_command import HarnessError
+from harness.core.errors import HarnessError
 
 from .contact_law import effective_mass
 

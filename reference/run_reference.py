@@ -20,9 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.run_command import HarnessError
+from harness.core import resolved_case
+from harness.core.errors import HarnessError
 
-from . import code_runner, lammps_input, liggghts_input, parameter_mapping, resolved_case
+from . import code_runner, lammps_input, liggghts_input, parameter_mapping
 from .contact_reconstruction import CodeData, Reconstructor
 from .dumps import DumpError, per_atom_arrays, read_dump
 from .input_common import ATOMS_DUMP, PAIRS_DUMP, TRAJECTORY_COLUMNS

@@ -41,7 +41,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from harness import analytical
+from harness.analysis import analytical
 
 #: the tangential mass of a contact between free spheres, in units of m*
 TANGENTIAL_MASS_FACTOR = 2.0 / 7.0
@@ -251,7 +251,7 @@ def _min_named(items):
 
 
 def predict(case, until=None) -> Prediction:
-    """The prediction for a resolved case (reference.resolved_case.ResolvedCase), from the pairs that touch
+    """The prediction for a resolved case (harness.core.resolved_case.ResolvedCase), from the pairs that touch
     before `until` (default: the case's run length steps * dt). Raises ValueError when none does."""
     until = case.steps * case.dt if until is None else until
     touches = [t for t in first_touches(case) if t.time <= until]
@@ -291,7 +291,7 @@ def predict(case, until=None) -> Prediction:
 
 def predict_case(case_path, overrides=(), until=None):
     """(ResolvedCase, Prediction) of a case file after overrides (through `demv resolve`)."""
-    from reference.resolved_case import resolve
+    from harness.core.resolved_case import resolve
 
     case = resolve(case_path, list(overrides))
     return case, predict(case, until)

@@ -7,10 +7,10 @@ of the contact duration and start/end, and of the post-collision observables.
 """
 import numpy as np
 
-from harness.align import align
-from harness.comparator import relative_error, series_error
-from harness.observables import impact_observables
-from harness.runs import ENERGY_TERMS, Run
+from harness.analysis.align import align
+from harness.analysis.comparator import relative_error, series_error
+from harness.analysis.observables import impact_observables
+from harness.core.runs import ENERGY_TERMS, Run
 
 GROUPS = {"x": ["x", "y", "z"], "v": ["vx", "vy", "vz"], "w": ["wx", "wy", "wz"]}
 

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from harness.runs import Run
+from harness.core.runs import Run
 
 
 def _state(run: Run, pid, row):

@@ -1,6 +1,6 @@
 """Numerical stability: classifying runs, the largest stable dt, stability maps.
 
-Every run of `harness stability` (stability_command.py) gets one class, the
+Every run of `harness stability` (harness/commands/stability_command.py) gets one class, the
 first rule that applies in this order:
 
   crash          the code exited non-zero (or its adapter refused the output:
@@ -66,7 +66,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness.comparator import relative_error
+from harness.analysis.comparator import relative_error
+from harness.analysis.work_precision import measure
 
 CLASSES = ["accurate", "inaccurate", "energy_growth", "non_finite", "crash"]
 STABLE = ("accurate", "inaccurate")
@@ -190,8 +191,6 @@ def _nan(x):
 def assess(run, ref_obs, tolerance, energy_tolerance, observables=DEFAULT_OBSERVABLES, reference_rise=0.0):
     """Classify a loaded run (harness.runs.Run) against the reference observables (work_precision.measure
     of the fine run) and the fine run's energy rise at its end."""
-    from harness.work_precision import measure
-
     bad = non_finite_in(run)
     rise, mech = energy_rise(run)
     rise_max, mech_max = energy_rise(run, at="max")

@@ -1,17 +1,17 @@
 """Work-precision: the error of a run against its cost, and the convergence order.
 
-What is measured (harness sweep, sweep_command.py):
+What is measured (harness sweep, harness/commands/sweep_command.py):
 
 * observables of a run (`measure`): the post-collision velocities of every
   particle (`post_velocity`, a vector error judged against the largest final
   speed), their spin as the surface speed R w (`post_spin`, judged against the
   largest final R |w|), the normal and tangential restitution, the rebound
   angle, the maximum overlap and normal force, the contact duration
-  (harness/observables.py), and the energy residual max|residual| / E0 of the
+  (harness/analysis/observables.py), and the energy residual max|residual| / E0 of the
   ledger (`energy_residual`);
 * error against the fine reference of the same model: the native run at
   dt = t_c/20000 (`err_ref_*`), every error through the one comparator
-  (harness/comparator.py); the reference codes are judged against the native
+  (harness/analysis/comparator.py); the reference codes are judged against the native
   replica of their model (they agree to round-off, reference/README.md). The
   reference's own error is estimated from the native run at t_c/10000:
   |Q(t_c/10000) - Q(t_c/20000)| (the error of the t_c/20000 run for a
@@ -36,8 +36,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness.comparator import relative_error
-from harness.observables import impact_observables
+from harness.analysis import analytical
+from harness.analysis.comparator import relative_error
+from harness.analysis.observables import impact_observables
 
 #: (name, what it is) of every observable the sweep measures
 OBSERVABLES = [
@@ -113,9 +114,7 @@ def errors_against_reference(obs, ref):
 
 def analytical_values(case, prediction):
     """Analytical values of the observables for the case's first contact, with their basis.
-    case: reference.resolved_case.ResolvedCase; prediction: critical_dt.Prediction."""
-    from harness import analytical
-
+    case: harness.core.resolved_case.ResolvedCase; prediction: critical_dt.Prediction."""
     lead = next(c for c in prediction.contacts if c["contact"] == prediction.contact)
     vals, basis = {"energy_residual": 0.0}, {"energy_residual": "exact: 0"}
     p = case.pair(*lead["materials"])

@@ -4,10 +4,11 @@ baseline changes."""
 import tempfile
 from pathlib import Path
 
-from harness import baseline, paths
-from harness.case_runs import print_progress
-from harness.run_command import HarnessError
-from harness.verification import run_case
+from harness.core import paths
+from harness.core.errors import HarnessError
+from harness.execution.case_runs import print_progress
+from harness.verification import baseline
+from harness.verification.case import run_case
 
 
 def register(sub):

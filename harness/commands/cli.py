@@ -2,8 +2,9 @@
 import argparse
 import sys
 
-from harness import (baseline_command, compare_command, list_tests_command, replicas_command, report_command,
-                     run_command, stability_command, sweep_command, verify_command)
+from harness.commands import (baseline_command, compare_command, list_tests_command, replicas_command,
+                              report_command, run_command, stability_command, sweep_command, verify_command)
+from harness.core.errors import HarnessError
 
 
 def main(argv=None):
@@ -21,6 +22,6 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         return args.func(args)
-    except run_command.HarnessError as e:
+    except HarnessError as e:
         print(f"harness: {e}", file=sys.stderr)
         return 1

@@ -13,9 +13,9 @@ DIR/observables.csv, DIR/summary.csv, DIR/checks.csv.
 import csv
 from pathlib import Path
 
-from harness.case_runs import print_progress
-from harness.tables import diff_rows, observable_rows, summary_rows
-from harness.verification import run_case
+from harness.execution.case_runs import print_progress
+from harness.report.tables import diff_rows, observable_rows, summary_rows
+from harness.verification.case import run_case
 
 
 def register(sub):

@@ -2,7 +2,7 @@
 line, `LABEL|NAME|CASE|ARGS...` (read by CMakeLists.txt at configure time)."""
 from pathlib import Path
 
-from harness.oracles import load_oracles
+from harness.verification.oracles import load_oracles
 
 
 def register(sub):

@@ -13,10 +13,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-from harness import paths
-from harness.execute import RunSpec, execute
-from harness.oracles import Replica, load_oracles
-from harness.run_command import HarnessError
+from harness.core import paths
+from harness.core.errors import HarnessError
+from harness.execution.execute import RunSpec, execute
+from harness.verification.oracles import Replica, load_oracles
+from reference.compare_tool import compare_runs
 
 
 def register(sub):
@@ -30,8 +31,6 @@ def register(sub):
 
 
 def agreement(case, replica, out_dir):
-    from reference.compare_tool import compare_runs
-
     native = execute(case, RunSpec("native", replica.model), [], out_dir / f"native__{replica.model}")
     ref = execute(case, RunSpec(replica.code, replica.model), [], out_dir / f"{replica.code}__{replica.model}")
     return compare_runs(ref, native)

@@ -12,11 +12,13 @@ are added from the sweep and stability outputs when they exist.
 import shutil
 from pathlib import Path
 
-from harness import paths, plots
-from harness.case_runs import print_progress
-from harness.report_writer import Report
-from harness.tables import diff_rows, friction_limit_of, observable_rows, summary_rows
-from harness.verification import run_case
+from harness.analysis import stability, work_precision
+from harness.core import paths
+from harness.execution.case_runs import print_progress
+from harness.report import plots
+from harness.report.report_writer import Report
+from harness.report.tables import diff_rows, friction_limit_of, observable_rows, summary_rows
+from harness.verification.case import run_case
 
 DEFAULT_OUT = paths.REPO / "reports" / "latest"
 DEFAULT_RUNS = paths.REPO / "runs" / "report"
@@ -98,10 +100,6 @@ def run(args):
 
 def _extra_sections(report, args, out):
     """Work-precision and stability sections from their outputs, when present."""
-    try:
-        from harness import stability, work_precision
-    except ImportError:
-        return
     if args.sweeps.exists() and any(args.sweeps.iterdir()):
         report.heading("Work-precision", 2)
         for d in sorted(p for p in args.sweeps.iterdir() if p.is_dir()):

@@ -3,7 +3,7 @@
 For each case (default: the families and cases of cases/stability/families.yaml;
 a family's base file given on the command line runs its whole family):
 
-1. predicts the critical time step (harness/critical_dt.py: Rayleigh time,
+1. predicts the critical time step (harness/analysis/critical_dt.py: Rayleigh time,
    Hertz contact time at the largest impact speed, 2/omega of the damped
    linear oscillator at the peak stiffness, normal and tangential; printed,
    with which binds);
@@ -11,7 +11,7 @@ a family's base file given on the command line runs its whole family):
    up to 4 times the largest predicted limit, each run lasting `periods` t_c
    after the first touch (families.yaml); a fine native run of the same model
    at t_c/1000 is the accuracy reference;
-3. classifies each run (harness/stability.py: accurate, inaccurate,
+3. classifies each run (harness/analysis/stability.py: accurate, inaccurate,
    energy_growth, non_finite, crash) and reports the largest stable dt/t_c
    against the predicted one.
 
@@ -31,12 +31,15 @@ from pathlib import Path
 
 import pandas as pd
 
-from harness import paths, stability
-from harness.critical_dt import predict
-from harness.execute import NATIVE_MODELS, RunSpec
-from harness.run_command import HarnessError
-from harness.runs import RunFormatError, load_run
-from harness.sweep_command import CODES, _split, execute_retry, offered, time_sets
+from harness.analysis import stability
+from harness.analysis.critical_dt import predict
+from harness.analysis.work_precision import measure
+from harness.commands.sweep_command import CODES, _split, execute_retry, offered, time_sets
+from harness.core import paths
+from harness.core.errors import HarnessError
+from harness.core.resolved_case import resolve
+from harness.core.runs import RunFormatError, load_run
+from harness.execution.execute import NATIVE_MODELS, RunSpec
 
 STABILITY_DIR = paths.CASES / "stability"
 FAMILIES_FILE = STABILITY_DIR / "families.yaml"
@@ -179,9 +182,6 @@ def _run_one(inst, code, model, sets, tmp):
 
 
 def run(args):
-    from harness.work_precision import measure
-    from reference.resolved_case import resolve
-
     codes = _split(args.codes, CODES, "code")
     models = _split(args.models, NATIVE_MODELS, "model") if args.models else [m for m in NATIVE_MODELS if m != "none"]
     insts = instances(args.cases, args.families)

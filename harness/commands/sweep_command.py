@@ -2,10 +2,10 @@
 
 Runs each code and tangential model over a time-step sweep from t_c/10 to
 t_c/2000 (log-spaced, N points, default 10) and measures each run's error and
-cost (harness/work_precision.py says what and how).
+cost (harness/analysis/work_precision.py says what and how).
 
 t_c: the Hertz (or linear) contact time of the case's first contact at the
-normal approach speed at first touch (harness/critical_dt.py). Each dt is
+normal approach speed at first touch (harness/analysis/critical_dt.py). Each dt is
 rounded so that a whole number of steps covers the case's run length exactly.
 
 Error: against the native run of the same model at t_c/20000 (the fine
@@ -52,11 +52,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness import paths, work_precision
-from harness.critical_dt import describe, predict
-from harness.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
-from harness.run_command import HarnessError
-from harness.runs import load_run
+from harness.analysis import work_precision
+from harness.analysis.critical_dt import describe, predict
+from harness.core import paths, resolved_case
+from harness.core.errors import HarnessError
+from harness.core.runs import load_run
+from harness.execution.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
+from reference import code_runner, lammps_input, liggghts_input, parameter_mapping
 
 CODES = ("native", "liggghts", "lammps")
 DEFAULT_POINTS = 10
@@ -160,8 +162,6 @@ def _zero_steps(script):
 def time_reference(code, case_path, sets, repeats, tmp):
     """(wall, cpu, wall zero-step, cpu zero-step) minima of `repeats` runs of the code's binary on the
     adapters' input without dumps."""
-    from reference import code_runner, lammps_input, liggghts_input, parameter_mapping, resolved_case
-
     case = resolved_case.resolve(case_path, list(sets))
     if code == "liggghts":
         script = liggghts_input.script(case, parameter_mapping.liggghts_mapping(case))
@@ -205,8 +205,6 @@ def _row_errors(row, obs, ref, ana_values):
 
 
 def run(args):
-    from reference.resolved_case import resolve
-
     if not args.case.exists():
         raise HarnessError(f"{args.case}: no such case file")
     if args.points < 8:
@@ -215,7 +213,7 @@ def run(args):
         raise HarnessError("--repeats must be at least 1")
     codes = _split(args.codes, CODES, "code")
     models = _split(args.models, NATIVE_MODELS, "model") if args.models else [m for m in NATIVE_MODELS if m != "none"]
-    case = resolve(args.case, args.overrides)
+    case = resolved_case.resolve(args.case, args.overrides)
     try:
         pred = predict(case)
     except ValueError as e:

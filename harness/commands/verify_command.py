@@ -6,7 +6,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from harness.verification import run_case
+from harness.verification.case import run_case
 
 
 def register(sub):

@@ -2,7 +2,7 @@
 import os
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 CASES = REPO / "cases"
 BUILD = Path(os.environ.get("DEMV_BUILD_DIR", REPO / "build"))
 DEMV = Path(os.environ.get("DEMV_BIN", BUILD / "bin" / "demv"))

@@ -7,13 +7,11 @@ parameters). Numbers come with 17 significant digits, so they round-trip
 exactly into Python floats.
 """
 import json
-import subprocess
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import List, Optional
 
-from harness import paths
-from harness.run_command import HarnessError
+from harness.core import demv
+from harness.core.errors import HarnessError
 
 
 @dataclass
@@ -164,16 +162,11 @@ def parse_resolved(text: str) -> ResolvedCase:
 
 def resolve(case_path, overrides) -> ResolvedCase:
     """Runs `demv resolve` and returns the validated case; a case error becomes a HarnessError."""
-    if not Path(paths.DEMV).exists():
-        raise HarnessError(f"native runner {paths.DEMV} not found: build the project first (README.md); "
-                           "the reference adapters read cases through `demv resolve`")
-    cmd = [str(paths.DEMV), "resolve", str(case_path)]
+    args = ["resolve", case_path]
     for o in overrides:
-        cmd += ["--set", o]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise HarnessError(proc.stderr.strip() or f"demv resolve exited with {proc.returncode}")
+        args += ["--set", o]
+    text = demv.call(args, "reading a case (`demv resolve`)")
     try:
-        return parse_resolved(proc.stdout)
+        return parse_resolved(text)
     except (ValueError, KeyError, TypeError) as e:
         raise HarnessError(f"cannot read the output of `demv resolve {case_path}`: {e}") from e

@@ -9,9 +9,9 @@ message, so the other codes' results survive.
 import sys
 from pathlib import Path
 
-from harness.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
-from harness.run_command import HarnessError
-from harness.runs import load_run
+from harness.core.errors import HarnessError
+from harness.core.runs import load_run
+from harness.execution.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
 
 LAMMPS_BY_NORMAL = {"hooke": ["lammps_linear_history"],
                     "hertz": ["lammps_mindlin", "lammps_mindlin_rescale", "lammps_mindlin_force",

@@ -2,7 +2,8 @@
 from dataclasses import dataclass
 from pathlib import Path
 
-from harness import run_command
+from harness.core import demv
+from reference import run_reference
 
 #: tangential models each reference code has
 CODE_MODELS = {
@@ -29,13 +30,26 @@ class RunSpec:
         return f"{self.code}__{self.model}"
 
 
+def run_native(case, overrides, out, quiet=False):
+    """`demv run CASE --out OUT [--set ...]`; prints its output unless quiet. Raises HarnessError."""
+    args = ["run", case, "--out", out]
+    for o in overrides:
+        args += ["--set", o]
+    text = demv.call(args, "a native run")
+    if not quiet:
+        print(text, end="")
+    return 0
+
+
+def run_code(case, code, overrides, out, quiet=False):
+    """Runs the case with `code` (native, liggghts, lammps) into `out`. Raises HarnessError."""
+    if code == "native":
+        return run_native(case, overrides, out, quiet=quiet)
+    return run_reference.run(case, code, overrides, out, quiet=quiet)
+
+
 def execute(case: Path, spec: RunSpec, overrides, out: Path, quiet=True):
     """Runs `spec` on `case`; returns the output directory. Raises HarnessError."""
     sets = list(overrides) + [f"contact.tangential={spec.model}"] + list(spec.extra)
-    if spec.code == "native":
-        run_command.run_native(case, sets, out, quiet=quiet)
-    else:
-        from reference import run_reference
-
-        run_reference.run(case, spec.code, sets, out, quiet=quiet)
+    run_code(case, spec.code, sets, out, quiet=quiet)
     return out

@@ -5,7 +5,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from harness.runs import ENERGY_TERMS  # noqa: E402
+from harness.core.runs import ENERGY_TERMS  # noqa: E402
 
 FIGSIZE = (7.0, 4.2)
 DPI = 110

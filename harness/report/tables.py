@@ -1,7 +1,7 @@
 """The tables of a case's runs, shared by `harness compare` and `harness report`."""
-from harness.diff import diff_runs
-from harness.numbers import energy_numbers
-from harness.observables import impact_observables
+from harness.analysis.diff import diff_runs
+from harness.analysis.observables import impact_observables
+from harness.verification.numbers import energy_numbers
 
 
 def friction_limit_of(label, mu):

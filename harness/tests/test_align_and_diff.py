@@ -1,13 +1,13 @@
-"""Time alignment (harness/align.py) and run diffs (harness/diff.py) on
+"""Time alignment (harness/analysis/align.py) and run diffs (harness/analysis/diff.py) on
 synthetic runs with known differences."""
 import unittest
 
 import numpy as np
 import pandas as pd
 
-from harness.align import align
-from harness.diff import diff_runs
-from harness.runs import CONTACT_COLUMNS, ENERGY_COLUMNS, Run, TRAJECTORY_COLUMNS
+from harness.analysis.align import align
+from harness.analysis.diff import diff_runs
+from harness.core.runs import CONTACT_COLUMNS, ENERGY_COLUMNS, Run, TRAJECTORY_COLUMNS
 
 
 def synthetic_run(dt, steps, label, dv=0.0):

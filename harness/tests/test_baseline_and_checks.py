@@ -1,9 +1,9 @@
-"""Regression gating (harness/baseline.py) and oracle verdicts (harness/checks.py)
+"""Regression gating (harness/verification/baseline.py) and oracle verdicts (harness/verification/checks.py)
 on synthetic numbers."""
 import unittest
 
-from harness import baseline
-from harness.checks import Check
+from harness.verification import baseline
+from harness.verification.checks import Check
 
 
 class Moved(unittest.TestCase):

@@ -1,10 +1,10 @@
-"""The comparator (harness/comparator.py) against hand-computed values."""
+"""The comparator (harness/analysis/comparator.py) against hand-computed values."""
 import math
 import unittest
 
 import numpy as np
 
-from harness.comparator import relative_error, series_error, within
+from harness.analysis.comparator import relative_error, series_error, within
 
 
 class RelativeError(unittest.TestCase):

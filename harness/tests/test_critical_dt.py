@@ -1,9 +1,9 @@
-"""The critical time step predictions (harness/critical_dt.py) against hand-computed numbers."""
+"""The critical time step predictions (harness/analysis/critical_dt.py) against hand-computed numbers."""
 import math
 import unittest
 
-from harness import critical_dt as cd
-from reference.resolved_case import Material, PairParameters, Particle, ResolvedCase, Wall
+from harness.analysis import critical_dt as cd
+from harness.core.resolved_case import Material, PairParameters, Particle, ResolvedCase, Wall
 
 
 def hooke_wall_case(z, vz, kn=1e5, mass=1e-5, beta=-0.75, kappa=2.0 / 7.0, gravity=(0.0, 0.0, 0.0),

@@ -1,5 +1,5 @@
-"""Order fitting and errors (harness/work_precision.py) on synthetic data with a known slope, and the
-stability classification rules (harness/stability.py) on synthetic run data."""
+"""Order fitting and errors (harness/analysis/work_precision.py) on synthetic data with a known slope, and the
+stability classification rules (harness/analysis/stability.py) on synthetic run data."""
 import math
 import unittest
 from pathlib import Path
@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness import stability
-from harness import work_precision as wp
-from harness.runs import CONTACT_COLUMNS, ENERGY_COLUMNS, ENERGY_TERMS, TRAJECTORY_COLUMNS, Run
+from harness.analysis import stability
+from harness.analysis import work_precision as wp
+from harness.core.runs import CONTACT_COLUMNS, ENERGY_COLUMNS, ENERGY_TERMS, TRAJECTORY_COLUMNS, Run
 
 
 class FitOrder(unittest.TestCase):

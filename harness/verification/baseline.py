@@ -3,15 +3,15 @@
 
 A baseline is written only by `harness baseline --update`, never by a test.
 A number moves when relative_error(new, old, floor=FLOOR) > TOLERANCE; the
-numbers are dimensionless (harness/numbers.py), so one floor fits them all.
+numbers are dimensionless (harness/verification/numbers.py), so one floor fits them all.
 """
 import datetime
 import json
 import subprocess
 from pathlib import Path
 
-from harness import paths
-from harness.comparator import relative_error
+from harness.analysis.comparator import relative_error
+from harness.core import paths
 
 BASELINES = paths.CASES / "baselines"
 #: runs are deterministic on one build: a verified number may move by this much

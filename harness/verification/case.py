@@ -3,11 +3,12 @@ their baseline."""
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from harness import baseline, case_runs
-from harness.checks import evaluate
-from harness.numbers import run_numbers
-from harness.oracles import load_oracles
-from reference.resolved_case import resolve
+from harness.core.resolved_case import resolve
+from harness.execution import case_runs
+from harness.verification import baseline
+from harness.verification.checks import evaluate
+from harness.verification.numbers import run_numbers
+from harness.verification.oracles import load_oracles
 
 
 @dataclass

@@ -1,9 +1,10 @@
-"""Evaluating a case's oracles (harness/oracles.py) on its runs."""
+"""Evaluating a case's oracles (harness/verification/oracles.py) on its runs."""
 from dataclasses import dataclass
 
-from harness import analytical
-from harness.comparator import relative_error
-from harness.observables import impact_observables
+from harness.analysis import analytical
+from harness.analysis.comparator import relative_error
+from harness.analysis.observables import impact_observables
+from reference.compare_tool import compare_runs
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02}
 #: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
@@ -104,8 +105,6 @@ def energy_checks(oracles, runs):
 
 
 def replica_checks(oracles, runs):
-    from reference.compare_tool import compare_runs
-
     out = []
     for rep in oracles.replicas:
         ref, nat = runs.get(rep.label), runs.get(f"native:{rep.model}")

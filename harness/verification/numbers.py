@@ -8,7 +8,7 @@ one absolute floor judges them all.
 """
 import numpy as np
 
-from harness.observables import impact_observables
+from harness.analysis.observables import impact_observables
 
 
 def energy_numbers(run):

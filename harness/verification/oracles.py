@@ -21,7 +21,7 @@ from pathlib import Path
 
 import yaml
 
-from harness.run_command import HarnessError
+from harness.core.errors import HarnessError
 
 ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding")
 REFERENCE_CODES = ("liggghts", "lammps")

@@ -6,8 +6,8 @@ import tempfile
 import unittest
 from pathlib import Path
 
-from harness import paths
-from harness.run_command import HarnessError
+from harness.core import paths
+from harness.core.errors import HarnessError
 from reference import run_reference
 
 CASE = paths.CASES / "oblique_binary_45.yaml"

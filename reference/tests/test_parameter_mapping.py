@@ -3,9 +3,9 @@ numbers computed by hand from the formulas in reference/README.md."""
 import math
 import unittest
 
-from harness import paths
+from harness.core import paths
+from harness.core.resolved_case import resolve
 from reference import parameter_mapping as pm
-from reference.resolved_case import resolve
 
 GLASS_E, GLASS_NU = 7.0e10, 0.25
 
