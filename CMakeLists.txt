@@ -40,6 +40,7 @@ add_library(demv_core STATIC
   model/app/run_writer.cpp
   model/app/run_case.cpp
   model/app/resolved_case.cpp
+  model/app/models_listing.cpp
 )
 target_link_libraries(demv_core PUBLIC demv_kernel yaml-cpp)
 target_compile_options(demv_core PRIVATE ${DEMV_WARNINGS})
@@ -77,24 +78,27 @@ file(CHMOD ${CMAKE_BINARY_DIR}/bin/harness PERMISSIONS OWNER_READ OWNER_WRITE OW
 # Tests the case files declare (harness list-tests): one ctest per case and
 # replica pair (label `reference`); a case file added to cases/ becomes tests
 # with no CMake edit.
+option(DEMV_CASE_TESTS "register the tests the case files declare (runs the harness at configure time)" ON)
 file(GLOB DEMV_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMV_CASES})
-execute_process(
-  COMMAND ${DEMV_PYTHON} -m harness list-tests ${DEMV_CASES}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE DEMV_CASE_TESTS
-  RESULT_VARIABLE DEMV_LIST_RESULT
-  ERROR_VARIABLE DEMV_LIST_ERROR)
-if(NOT DEMV_LIST_RESULT EQUAL 0)
-  message(FATAL_ERROR "harness list-tests failed: ${DEMV_LIST_ERROR}")
-endif()
-string(REPLACE "\n" ";" DEMV_CASE_TEST_LINES "${DEMV_CASE_TESTS}")
-foreach(line ${DEMV_CASE_TEST_LINES})
-  if(line STREQUAL "")
-    continue()
+if(DEMV_CASE_TESTS)
+  execute_process(
+    COMMAND ${DEMV_PYTHON} -m harness list-tests ${DEMV_CASES}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE DEMV_CASE_TEST_LIST
+    RESULT_VARIABLE DEMV_LIST_RESULT
+    ERROR_VARIABLE DEMV_LIST_ERROR)
+  if(NOT DEMV_LIST_RESULT EQUAL 0)
+    message(FATAL_ERROR "harness list-tests failed: ${DEMV_LIST_ERROR}")
   endif()
-  string(REPLACE "|" ";" fields "${line}")
-  list(POP_FRONT fields label name case)
-  add_test(NAME ${name} COMMAND ${CMAKE_BINARY_DIR}/bin/harness ${fields} ${case})
-  set_tests_properties(${name} PROPERTIES LABELS ${label})
-endforeach()
+  string(REPLACE "\n" ";" DEMV_CASE_TEST_LINES "${DEMV_CASE_TEST_LIST}")
+  foreach(line ${DEMV_CASE_TEST_LINES})
+    if(line STREQUAL "")
+      continue()
+    endif()
+    string(REPLACE "|" ";" fields "${line}")
+    list(POP_FRONT fields label name case)
+    add_test(NAME ${name} COMMAND ${CMAKE_BINARY_DIR}/bin/harness ${fields} ${case})
+    set_tests_properties(${name} PROPERTIES LABELS ${label})
+  endforeach()
+endif()

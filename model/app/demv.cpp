@@ -2,7 +2,7 @@
 //   demv run CASE.yaml [--set key.path=value ...] [--out DIR]
 //   demv suite [--out DIR] CASE.yaml ...   every case with every native tangential model
 //   demv resolve CASE.yaml [--set ...]     the validated case and its derived numbers, as JSON
-//   demv models                            the model names
+//   demv models [--json]                   the model registry (table or JSON)
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +12,7 @@
 
 #include "../case/case.h"
 #include "../case/case_error.h"
+#include "models_listing.h"
 #include "number_format.h"
 #include "resolved_case.h"
 #include "run_case.h"
@@ -26,7 +27,7 @@ constexpr const char* kUsage =
     "  demv run CASE.yaml [--set key.path=value ...] [--out DIR]\n"
     "  demv suite [--out DIR] CASE.yaml ...\n"
     "  demv resolve CASE.yaml [--set key.path=value ...]   the validated case as JSON\n"
-    "  demv models\n";
+    "  demv models [--json]   the tangential models: history, friction limit, offered by\n";
 
 int usage_error(const std::string& why) {
   std::cerr << "demv: " << why << "\n" << kUsage;
@@ -135,7 +136,8 @@ int main(int argc, char** argv) {
     if (cmd == "suite") return cmd_suite(args);
     if (cmd == "resolve") return cmd_resolve(args);
     if (cmd == "models") {
-      for (std::string_view m : kTangentialNames) std::cout << m << "\n";
+      if (args.size() > 1 || (args.size() == 1 && args[0] != "--json")) return usage_error("models takes only --json");
+      std::cout << (args.empty() ? models_table() : models_json());
       return 0;
     }
     if (cmd == "--help" || cmd == "-h") {

@@ -1,0 +1,69 @@
+#include "models_listing.h"
+
+#include <cstdio>
+
+#include "../engine/model_registry.h"
+#include "json_writer.h"
+
+namespace demv {
+
+std::string models_json() {
+  JsonWriter j;
+  j.begin_array();
+  for (const TangentialModelInfo& m : kTangentialModels) {
+    j.begin_object();
+    j.key("name");
+    j.string(m.name);
+    j.key("description");
+    j.string(m.description);
+    j.key("history_size");
+    j.integer(static_cast<long>(m.history_size));
+    j.key("history");
+    j.string(m.history);
+    j.key("friction_limit");
+    j.string(m.friction_limit);
+    j.key("coulomb_check");
+    j.string(m.coulomb_check);
+    j.key("arms");
+    j.string(kArmConventionNames[static_cast<std::size_t>(m.arms)]);
+    j.key("offered_by");
+    j.begin_object();
+    for (std::size_t k = 0; k < m.offer_count; ++k) {
+      const CodeOffer& o = m.offered_by[k];
+      j.key(std::string(o.code));
+      j.begin_array();
+      for (std::size_t l = 0; l < o.count; ++l) j.string(o.normal_laws[l]);
+      j.end_array();
+    }
+    j.end_object();
+    j.end_object();
+  }
+  j.end_array();
+  return j.str() + "\n";
+}
+
+std::string models_table() {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-30s %7s  %-16s %-8s %-28s %s\n", "model", "history", "friction limit", "check",
+                "offered by", "description");
+  out += line;
+  for (const TangentialModelInfo& m : kTangentialModels) {
+    std::string offers;
+    for (std::size_t k = 0; k < m.offer_count; ++k) {
+      const CodeOffer& o = m.offered_by[k];
+      if (!offers.empty()) offers += "; ";
+      offers += std::string(o.code) + " (";
+      for (std::size_t l = 0; l < o.count; ++l) offers += (l ? ", " : "") + std::string(o.normal_laws[l]);
+      offers += ")";
+    }
+    if (offers.empty()) offers = "native only";
+    std::snprintf(line, sizeof line, "%-30s %7zu  %-16s %-8s %-28s %s\n", std::string(m.name).c_str(), m.history_size,
+                  std::string(m.friction_limit).c_str(), std::string(m.coulomb_check).c_str(), offers.c_str(),
+                  std::string(m.description).c_str());
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace demv
