@@ -23,8 +23,6 @@ instance), DIR/limits.csv (per instance and code:model: observed against
 predicted) and DIR/map_CODE__MODEL.png. Default DIR: runs/stability.
 """
 import math
-import shutil
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,12 +32,11 @@ import pandas as pd
 from harness.analysis import stability
 from harness.analysis.critical_dt import predict
 from harness.analysis.work_precision import measure
-from harness.commands.sweep_command import CODES, _split, execute_retry, offered, time_sets
+from harness.commands.study import Study, add_parser, time_sets
 from harness.core import paths
 from harness.core.errors import HarnessError
 from harness.core.resolved_case import resolve
-from harness.core.runs import RunFormatError, load_run
-from harness.execution.execute import NATIVE_MODELS, RunSpec
+from harness.core.runs import RunFormatError
 
 STABILITY_DIR = paths.CASES / "stability"
 FAMILIES_FILE = STABILITY_DIR / "families.yaml"
@@ -49,16 +46,12 @@ SHORT = {"accurate": "A", "inaccurate": "i", "energy_growth": "E", "non_finite":
 
 
 def register(sub):
-    p = sub.add_parser("stability", help="critical time step: predicted and observed, per code and model",
-                       description=__doc__, formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+    p = add_parser(sub, "stability", "critical time step: predicted and observed, per code and model", __doc__,
+                   "runs/stability")
     p.add_argument("cases", nargs="*", type=Path)
-    p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated (default: all three)")
-    p.add_argument("--models", default=None,
-                   help="comma-separated tangential models (default: every native model but none)")
     p.add_argument("--families", type=Path, default=FAMILIES_FILE, help=f"default {FAMILIES_FILE}")
     p.add_argument("--reference-stop", type=int, default=2,
                    help="reference codes: stop a ladder after this many consecutive unstable rungs (0: never)")
-    p.add_argument("--out", type=Path, help="output directory (default runs/stability)")
     p.set_defaults(func=run)
 
 
@@ -167,123 +160,51 @@ def _ladder(inst, case, pred, T):
     return rungs
 
 
-def _run_one(inst, code, model, sets, tmp):
-    d = tmp / f"{code}__{model}"
+def _run_one(study, inst, code, model, sets, name):
+    """(the loaded run, "") or (None, why it failed: code, adapter or unreadable output)."""
     try:
-        execute_retry(inst.case, RunSpec(code, model), sets, d)
+        return study.run(inst.case, code, model, sets, name), ""
     except HarnessError as e:
         msg = str(e).strip().splitlines()[0] if str(e).strip() else "failed"
         where = "code" if ("exited with status" in msg or code == "native") else "adapter"
         return None, f"{where}: {msg}"
-    try:
-        return load_run(d), ""
     except (RunFormatError, ValueError) as e:
         return None, f"unreadable output: {e}"
 
 
 def run(args):
-    codes = _split(args.codes, CODES, "code")
-    models = _split(args.models, NATIVE_MODELS, "model") if args.models else [m for m in NATIVE_MODELS if m != "none"]
+    with Study.from_args(args, paths.REPO / "runs" / "stability") as study:
+        return _study(args, study)
+
+
+def _study(args, study):
     insts = instances(args.cases, args.families)
-    out = args.out or (paths.REPO / "runs" / "stability")
-    out.mkdir(parents=True, exist_ok=True)
-    rows, preds, notes = [], [], []
+    rows, preds = [], []
     t_start = time.perf_counter()
-    tmp_root = Path(tempfile.mkdtemp(prefix="demv_stability_"))
-    try:
-        for n_inst, inst in enumerate(insts, 1):
-            case = resolve(inst.case, inst.sets)
-            try:
-                pred = predict(case, until=math.inf if inst.family else None)
-            except ValueError as e:
-                notes.append(f"{inst.name}: {e}")
-                print(f"{inst.name}: {e} -- skipped", flush=True)
-                continue
-            tc = pred.t_c
-            T = case.steps * case.dt if inst.settings["ladder"] == "own" else \
-                pred.touch_time + inst.settings["periods"] * tc
-            preds.append(_prediction_row(inst, pred))
-            pr = preds[-1]
-            print(f"[{n_inst}/{len(insts)}] {inst.name}: t_c = {tc:.4g} s ({pred.t_c_formula}, v = "
-                  f"{pred.impact_speed:.3g} m/s); dt/t_c predicted: Rayleigh {pr['rayleigh_over_tc']:.3g}, "
-                  f"2/w_n {pr['osc_normal_over_tc']:.3g} (damped {pr['osc_normal_damped_over_tc']:.3g}), "
-                  f"2/w_t damped {pr['osc_tangential_damped_over_tc']:.3g}; binds {pred.binding}, "
-                  f"integrator {pred.binding_integrator}", flush=True)
-            ladder = _ladder(inst, case, pred, T)
-            normal = case.pair(0, 0).normal
-            dt_ref = tc / inst.settings["reference_fraction"]
-            n_ref = max(1, math.ceil(T / dt_ref))
-            dt_ref = T / n_ref
-            refs, ref_rise = {}, {}
-            for model in models:
-                sets = list(inst.sets) + time_sets(case, dt_ref, n_ref)
-                r, why = _run_one(inst, "native", model, sets, tmp_root / "ref")
-                if r is None:
-                    notes.append(f"{inst.name} native:{model}: the reference run failed ({why}): model skipped")
-                    continue
-                refs[model] = measure(r)
-                rise, _ = stability.energy_rise(r)
-                ref_rise[model] = 0.0 if rise is None else rise
-                shutil.rmtree(tmp_root / "ref", ignore_errors=True)
-            for code in codes:
-                for model in models:
-                    if model not in refs:
-                        continue
-                    why = offered(code, model, normal)
-                    if why:
-                        if code != "native" and n_inst == 1:
-                            notes.append(f"skipped {code}:{model}: {why}")
-                        continue
-                    classes, bad_run = [], 0
-                    for dt, steps in ladder:
-                        row = {"instance": inst.name, "case": str(inst.case), "family": inst.family or "single",
-                               "parameter": inst.parameter, "value": inst.value, "code": code, "model": model,
-                               "dt": dt, "dt_over_tc": dt / tc, "steps": steps,
-                               "reference_energy_rise": ref_rise[model]}
-                        if code != "native" and args.reference_stop and bad_run >= args.reference_stop:
-                            row.update({"class": "not_run", "class_mechanical": "not_run", "class_ledger": "not_run",
-                                        "error": math.nan,
-                                        "worst": "", "energy_rise": math.nan, "mechanical_rise": math.nan,
-                                        "detail": "ladder stopped", "seconds": 0.0})
-                            rows.append(row)
-                            classes.append("not_run")
-                            continue
-                        t0 = time.perf_counter()
-                        sets = list(inst.sets) + time_sets(case, dt, steps)
-                        r, why = _run_one(inst, code, model, sets, tmp_root / "run")
-                        if r is None:
-                            a = stability.crashed(why) if not why.startswith("unreadable") else \
-                                stability.Assessment("non_finite", math.inf, "", math.nan, math.nan, why)
-                        else:
-                            a = stability.assess(r, refs[model], inst.settings["tolerance"],
-                                                 inst.settings["energy_tolerance"], inst.settings["observables"],
-                                                 ref_rise[model])
-                        shutil.rmtree(tmp_root / "run", ignore_errors=True)
-                        row.update({"class": a.cls, "class_ledger": a.cls_ledger, "class_mechanical": a.cls_mechanical,
-                                    "error": a.error,
-                                    "worst": a.worst, "energy_rise": a.energy_rise,
-                                    "mechanical_rise": a.mechanical_rise, "energy_rise_max": a.energy_rise_max,
-                                    "mechanical_rise_max": a.mechanical_rise_max, "detail": a.detail,
-                                    "seconds": time.perf_counter() - t0})
-                        rows.append(row)
-                        classes.append(a.cls)
-                        bad_run = 0 if a.cls in stability.STABLE else bad_run + 1
-                    stable, first_bad, bad_cls, acc = stability.largest_stable(
-                        [(dt / tc, c) for (dt, _), c in zip(ladder, classes)])
-                    print(f"    {code + ':' + model:<40} {''.join(SHORT[c] for c in classes)}  stable to "
-                          f"{'-' if stable is None else f'{stable:.3g}'} t_c"
-                          + (f" ({bad_cls} from {first_bad:.3g})" if first_bad is not None else "")
-                          + f"; predicted {pr['predicted_integrator_over_tc']:.3g}", flush=True)
-    finally:
-        shutil.rmtree(tmp_root, ignore_errors=True)
+    for n_inst, inst in enumerate(insts, 1):
+        case = resolve(inst.case, inst.sets)
+        try:
+            pred = predict(case, until=math.inf if inst.family else None)
+        except ValueError as e:
+            study.notes.append(f"{inst.name}: {e}")
+            print(f"{inst.name}: {e} -- skipped", flush=True)
+            continue
+        preds.append(_prediction_row(inst, pred))
+        pr = preds[-1]
+        print(f"[{n_inst}/{len(insts)}] {inst.name}: t_c = {pred.t_c:.4g} s ({pred.t_c_formula}, v = "
+              f"{pred.impact_speed:.3g} m/s); dt/t_c predicted: Rayleigh {pr['rayleigh_over_tc']:.3g}, "
+              f"2/w_n {pr['osc_normal_over_tc']:.3g} (damped {pr['osc_normal_damped_over_tc']:.3g}), "
+              f"2/w_t damped {pr['osc_tangential_damped_over_tc']:.3g}; binds {pred.binding}, "
+              f"integrator {pred.binding_integrator}", flush=True)
+        rows += _instance_runs(args, study, inst, case, pred, note=n_inst == 1)
     if not rows:
         raise HarnessError("no stability run was made")
     runs_df = pd.DataFrame(rows)
-    runs_df.to_csv(out / "stability.csv", index=False, float_format="%.8g")
     pred_df = pd.DataFrame(preds)
-    pred_df.to_csv(out / "predictions.csv", index=False, float_format="%.8g")
     limits = stability.limits_frame(runs_df, pred_df)
-    limits.to_csv(out / "limits.csv", index=False, float_format="%.6g")
+    study.write([("stability.csv", runs_df, "%.8g"), ("predictions.csv", pred_df, "%.8g"),
+                 ("limits.csv", limits, "%.6g")])
+    out = study.out
     maps = stability.make_maps(out)
     print()
     print("classes: A accurate, i inaccurate, E energy_growth, N non_finite, C crash, . not run; "
@@ -291,8 +212,68 @@ def run(args):
     print(stability.summary_table(out))
     print()
     print(stability.limits_table(out))
-    for n in notes:
-        print(f"note: {n}")
+    study.print_notes()
     print(f"wrote {out / 'stability.csv'}, predictions.csv, limits.csv and {len(maps)} maps "
           f"[{time.perf_counter() - t_start:.0f} s]")
     return 0
+
+
+def _instance_runs(args, study, inst, case, pred, note):
+    """The rows of stability.csv of one case instance: the fine native reference of every model, then the
+    ladder of every offered code:model."""
+    tc = pred.t_c
+    T = case.steps * case.dt if inst.settings["ladder"] == "own" else pred.touch_time + inst.settings["periods"] * tc
+    ladder = _ladder(inst, case, pred, T)
+    dt_ref = tc / inst.settings["reference_fraction"]
+    n_ref = max(1, math.ceil(T / dt_ref))
+    dt_ref = T / n_ref
+    refs, ref_rise = {}, {}
+    for model in study.models:
+        r, why = _run_one(study, inst, "native", model, list(inst.sets) + time_sets(case, dt_ref, n_ref),
+                          f"ref__{model}")
+        if r is None:
+            study.notes.append(f"{inst.name} native:{model}: the reference run failed ({why}): model skipped")
+            continue
+        refs[model] = measure(r)
+        rise, _ = stability.energy_rise(r)
+        ref_rise[model] = 0.0 if rise is None else rise
+    rows = []
+    for code, model in study.pairs(case.pair(0, 0).normal, note=note):
+        if model not in refs:
+            continue
+        classes, bad_run = [], 0
+        for dt, steps in ladder:
+            row = {"instance": inst.name, "case": str(inst.case), "family": inst.family or "single",
+                   "parameter": inst.parameter, "value": inst.value, "code": code, "model": model,
+                   "dt": dt, "dt_over_tc": dt / tc, "steps": steps, "reference_energy_rise": ref_rise[model]}
+            if code != "native" and args.reference_stop and bad_run >= args.reference_stop:
+                row.update({"class": "not_run", "class_mechanical": "not_run", "class_ledger": "not_run",
+                            "error": math.nan, "worst": "", "energy_rise": math.nan, "mechanical_rise": math.nan,
+                            "detail": "ladder stopped", "seconds": 0.0})
+                rows.append(row)
+                classes.append("not_run")
+                continue
+            t0 = time.perf_counter()
+            r, why = _run_one(study, inst, code, model, list(inst.sets) + time_sets(case, dt, steps),
+                              f"{code}__{model}")
+            if r is None:
+                a = stability.crashed(why) if not why.startswith("unreadable") else \
+                    stability.Assessment("non_finite", math.inf, "", math.nan, math.nan, why)
+            else:
+                a = stability.assess(r, refs[model], inst.settings["tolerance"], inst.settings["energy_tolerance"],
+                                     inst.settings["observables"], ref_rise[model])
+            row.update({"class": a.cls, "class_ledger": a.cls_ledger, "class_mechanical": a.cls_mechanical,
+                        "error": a.error, "worst": a.worst, "energy_rise": a.energy_rise,
+                        "mechanical_rise": a.mechanical_rise, "energy_rise_max": a.energy_rise_max,
+                        "mechanical_rise_max": a.mechanical_rise_max, "detail": a.detail,
+                        "seconds": time.perf_counter() - t0})
+            rows.append(row)
+            classes.append(a.cls)
+            bad_run = 0 if a.cls in stability.STABLE else bad_run + 1
+        stable, first_bad, bad_cls, acc = stability.largest_stable(
+            [(dt / tc, c) for (dt, _), c in zip(ladder, classes)])
+        print(f"    {code + ':' + model:<40} {''.join(SHORT[c] for c in classes)}  stable to "
+              f"{'-' if stable is None else f'{stable:.3g}'} t_c"
+              + (f" ({bad_cls} from {first_bad:.3g})" if first_bad is not None else "")
+              + f"; predicted {pred.predicted_integrator / tc:.3g}", flush=True)
+    return rows

@@ -54,13 +54,11 @@ import pandas as pd
 
 from harness.analysis import work_precision
 from harness.analysis.critical_dt import describe, predict
+from harness.commands.study import Study, add_parser, time_sets
 from harness.core import paths, resolved_case
 from harness.core.errors import HarnessError
-from harness.core.runs import load_run
-from harness.execution.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
 from reference import code_runner, lammps_input, liggghts_input, parameter_mapping
 
-CODES = ("native", "liggghts", "lammps")
 DEFAULT_POINTS = 10
 DEFAULT_REPEATS = 3
 COARSEST, FINEST = 10.0, 2000.0      # dt = t_c / factor
@@ -69,64 +67,20 @@ CHECK_FACTOR = 10000.0               # its error estimate
 
 
 def register(sub):
-    p = sub.add_parser("sweep", help="error against run time over a time-step sweep (work-precision)",
-                       description=__doc__, formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+    p = add_parser(sub, "sweep", "error against run time over a time-step sweep (work-precision)", __doc__,
+                   "runs/sweep/<case name>")
     p.add_argument("case", type=Path)
-    p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated (default: all three)")
-    p.add_argument("--models", default=None,
-                   help="comma-separated tangential models (default: every native model but none)")
     p.add_argument("--points", type=int, default=DEFAULT_POINTS, help=f"dt values (>= 8; default {DEFAULT_POINTS})")
     p.add_argument("--repeats", type=int, default=DEFAULT_REPEATS,
                    help=f"timing repeats, the minimum is kept (default {DEFAULT_REPEATS})")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
-    p.add_argument("--out", type=Path, help="output directory (default runs/sweep/<case name>)")
     p.add_argument("--keep-runs", action="store_true", help="keep every run directory under DIR/runs")
     p.set_defaults(func=run)
-
-
-def _split(text, valid, what):
-    items = [s.strip() for s in text.split(",") if s.strip()]
-    for s in items:
-        if s not in valid:
-            raise HarnessError(f"unknown {what} '{s}' (valid: {', '.join(valid)})")
-    return items
 
 
 def _rusage_cpu():
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
-
-
-def execute_retry(case, spec, sets, d, tries=5):
-    """execute(), retried a few times when the runner cannot be started (e.g. while it is being rebuilt)."""
-    for k in range(tries):
-        try:
-            return execute(case, spec, sets, d)
-        except OSError:
-            if k == tries - 1:
-                raise
-            time.sleep(3.0)
-
-
-def offered(code, model, normal):
-    """None when `code` runs `model` with this normal law, else the reason it is skipped (reference/README.md)."""
-    if code == "native":
-        return None if model in NATIVE_MODELS else f"the native runner has no model {model}"
-    if model not in CODE_MODELS.get(code, []):
-        return f"{code} does not offer {model}"
-    if code == "lammps" and model == "lammps_linear_history" and normal != "hooke":
-        return "LAMMPS linear_history needs normal: hooke"
-    if code == "lammps" and model.startswith("lammps_mindlin") and normal != "hertz":
-        return f"LAMMPS {model} needs normal: hertz"
-    return None
-
-
-def time_sets(case, dt, steps):
-    """--set overrides for dt and the step count (time.steps or time.duration, as the case gives it)."""
-    t = case.case.get("time") or {}
-    if t.get("steps") is not None:
-        return [f"time.dt={dt!r}", f"time.steps={steps}"]
-    return [f"time.dt={dt!r}", f"time.duration={steps * dt!r}"]
 
 
 def time_native(case_path, sets, steps, repeats, tmp):
@@ -211,31 +165,25 @@ def run(args):
         raise HarnessError("--points must be at least 8")
     if args.repeats < 1:
         raise HarnessError("--repeats must be at least 1")
-    codes = _split(args.codes, CODES, "code")
-    models = _split(args.models, NATIVE_MODELS, "model") if args.models else [m for m in NATIVE_MODELS if m != "none"]
     case = resolved_case.resolve(args.case, args.overrides)
     try:
         pred = predict(case)
     except ValueError as e:
         raise HarnessError(str(e))
-    out = args.out or (paths.REPO / "runs" / "sweep" / case.name)
-    out.mkdir(parents=True, exist_ok=True)
+    default_out = paths.REPO / "runs" / "sweep" / case.name
+    out = args.out or default_out
+    with Study.from_args(args, default_out, keep=out / "runs" if args.keep_runs else None) as study:
+        return _sweep(args, study, case, pred)
+
+
+def _sweep(args, study, case, pred):
+    out = study.out
     t_c = pred.t_c
     T = case.steps * case.dt
-    normal = case.pair(0, 0).normal
     print(f"sweep {case.name}: run length {T:.4g} s")
     print(describe(pred))
-
-    pairs, notes = [], []
-    for code in codes:
-        for model in models:
-            why = offered(code, model, normal)
-            if why:
-                if code != "native":
-                    notes.append(f"skipped {code}:{model}: {why}")
-                continue
-            pairs.append((code, model))
-    for n in notes:
+    pairs = study.pairs(case.pair(0, 0).normal)
+    for n in study.notes:
         print(f"  {n}")
 
     def grid(factor):
@@ -246,81 +194,67 @@ def run(args):
     ladder = [grid(f) for f in factors]
     ana_values, ana_basis = work_precision.analytical_values(case, pred)
 
-    keep = out / "runs" if args.keep_runs else None
-    tmp_root = Path(tempfile.mkdtemp(prefix="demv_sweep_"))
     rows, ref_obs, ref_unc = [], {}, {}
-    try:
-        base = keep or tmp_root
-        # fine references, one per model that is swept
-        for model in dict.fromkeys(m for _, m in pairs):
-            obs = {}
-            for factor in (REFERENCE_FACTOR, CHECK_FACTOR):
-                dt, steps = grid(factor)
-                d = base / f"reference__{model}__{int(factor)}"
-                t0 = time.perf_counter()
-                execute_retry(args.case, RunSpec("native", model), list(args.overrides) + time_sets(case, dt, steps), d)
-                obs[factor] = work_precision.measure(load_run(d))
-                if keep is None:
-                    shutil.rmtree(d, ignore_errors=True)
-                print(f"  reference native:{model} dt = t_c/{factor:.0f} ({steps} steps): "
-                      f"{time.perf_counter() - t0:.2f} s", flush=True)
-            ref_obs[model] = obs[REFERENCE_FACTOR]
-            ref_unc[model] = work_precision.errors_against_reference(obs[CHECK_FACTOR], obs[REFERENCE_FACTOR])
-        total = len(pairs) * len(ladder)
-        k = 0
-        for code, model in pairs:
-            skip = None
-            for dt, steps in ladder:
-                k += 1
-                if skip:
-                    continue
-                sets = list(args.overrides) + time_sets(case, dt, steps)
-                d = base / f"{code}__{model}__{steps}"
-                t0 = time.perf_counter()
-                try:
-                    execute_retry(args.case, RunSpec(code, model), sets, d)
-                    run_ = load_run(d)
-                    obs = work_precision.measure(run_)
-                    row = {"code": code, "model": model, "dt": dt, "dt_over_tc": dt / t_c, "steps": steps,
-                           "wall_s_dumped": float(run_.summary["wall_seconds"])}
-                    spec_sets = sets + [f"contact.tangential={model}"]
-                    if code == "native":
-                        row["wall_s"], row["wall_s_process"], row["cpu_s"] = time_native(
-                            args.case, spec_sets, steps, args.repeats, tmp_root)
-                        row["wall_s_no_startup"] = row["wall_s"]
-                        row["cpu_s_no_startup"] = math.nan
-                        row["wall_s_zero_step"] = row["cpu_s_zero_step"] = row["loop_s"] = math.nan
-                    else:
-                        w, c, w0, c0, loop = time_reference(code, args.case, spec_sets, args.repeats, tmp_root)
-                        row.update(wall_s=w, wall_s_process=w, cpu_s=c, wall_s_zero_step=w0, cpu_s_zero_step=c0,
-                                   wall_s_no_startup=w - w0, cpu_s_no_startup=c - c0, loop_s=loop)
-                except HarnessError as e:
-                    skip = str(e).splitlines()[0]
-                    notes.append(f"skipped {code}:{model} from dt = {dt:.4g} s on: {skip}")
-                    print(f"  [{k}/{total}] {code}:{model}: {skip} -- skipping the pair", flush=True)
-                    continue
-                finally:
-                    if keep is None:
-                        shutil.rmtree(d, ignore_errors=True)
-                _row_errors(row, obs, ref_obs[model], ana_values)
-                rows.append(row)
-                print(f"  [{k}/{total}] {code}:{model} dt = t_c/{t_c / dt:.1f} ({steps} steps): wall "
-                      f"{row['wall_s']:.3g} s (no start-up {row['wall_s_no_startup']:.3g} s), "
-                      f"err post_velocity {row['err_ref_post_velocity']:.2e}, "
-                      f"energy residual {row['val_energy_residual']:.2e} [{time.perf_counter() - t0:.1f} s]",
-                      flush=True)
-    finally:
-        shutil.rmtree(tmp_root, ignore_errors=True)
+    # fine references, one per model that is swept
+    for model in dict.fromkeys(m for _, m in pairs):
+        obs = {}
+        for factor in (REFERENCE_FACTOR, CHECK_FACTOR):
+            dt, steps = grid(factor)
+            t0 = time.perf_counter()
+            obs[factor] = work_precision.measure(study.run(args.case, "native", model, list(args.overrides) +
+                                                           time_sets(case, dt, steps),
+                                                           f"reference__{model}__{int(factor)}"))
+            print(f"  reference native:{model} dt = t_c/{factor:.0f} ({steps} steps): "
+                  f"{time.perf_counter() - t0:.2f} s", flush=True)
+        ref_obs[model] = obs[REFERENCE_FACTOR]
+        ref_unc[model] = work_precision.errors_against_reference(obs[CHECK_FACTOR], obs[REFERENCE_FACTOR])
+    total = len(pairs) * len(ladder)
+    k = 0
+    for code, model in pairs:
+        skip = None
+        for dt, steps in ladder:
+            k += 1
+            if skip:
+                continue
+            sets = list(args.overrides) + time_sets(case, dt, steps)
+            t0 = time.perf_counter()
+            try:
+                run_ = study.run(args.case, code, model, sets, f"{code}__{model}__{steps}")
+                obs = work_precision.measure(run_)
+                row = {"code": code, "model": model, "dt": dt, "dt_over_tc": dt / t_c, "steps": steps,
+                       "wall_s_dumped": float(run_.summary["wall_seconds"])}
+                spec_sets = sets + [f"contact.tangential={model}"]
+                if code == "native":
+                    row["wall_s"], row["wall_s_process"], row["cpu_s"] = time_native(
+                        args.case, spec_sets, steps, args.repeats, study.tmp)
+                    row["wall_s_no_startup"] = row["wall_s"]
+                    row["cpu_s_no_startup"] = math.nan
+                    row["wall_s_zero_step"] = row["cpu_s_zero_step"] = row["loop_s"] = math.nan
+                else:
+                    w, c, w0, c0, loop = time_reference(code, args.case, spec_sets, args.repeats, study.tmp)
+                    row.update(wall_s=w, wall_s_process=w, cpu_s=c, wall_s_zero_step=w0, cpu_s_zero_step=c0,
+                               wall_s_no_startup=w - w0, cpu_s_no_startup=c - c0, loop_s=loop)
+            except HarnessError as e:
+                skip = str(e).splitlines()[0]
+                study.notes.append(f"skipped {code}:{model} from dt = {dt:.4g} s on: {skip}")
+                print(f"  [{k}/{total}] {code}:{model}: {skip} -- skipping the pair", flush=True)
+                continue
+            _row_errors(row, obs, ref_obs[model], ana_values)
+            rows.append(row)
+            print(f"  [{k}/{total}] {code}:{model} dt = t_c/{t_c / dt:.1f} ({steps} steps): wall "
+                  f"{row['wall_s']:.3g} s (no start-up {row['wall_s_no_startup']:.3g} s), "
+                  f"err post_velocity {row['err_ref_post_velocity']:.2e}, "
+                  f"energy residual {row['val_energy_residual']:.2e} [{time.perf_counter() - t0:.1f} s]",
+                  flush=True)
     if not rows:
         raise HarnessError("no run of the sweep succeeded")
     sweep = pd.DataFrame(rows)
-    sweep.to_csv(out / "sweep.csv", index=False, float_format="%.10g")
     orders_df = work_precision.orders(sweep, ref_unc)
-    orders_df.to_csv(out / "orders.csv", index=False, float_format="%.6g")
+    study.write([("sweep.csv", sweep, "%.10g"), ("orders.csv", orders_df, "%.6g")])
     meta = {"case": case.name, "case_file": str(args.case), "overrides": list(args.overrides), "t_c": t_c,
             "run_length": T, "prediction": pred.as_dict(), "reference": f"native at t_c/{REFERENCE_FACTOR:.0f}",
             "reference_check": f"native at t_c/{CHECK_FACTOR:.0f}", "repeats": args.repeats,
-            "analytical": ana_values, "analytical_basis": ana_basis, "notes": notes,
+            "analytical": ana_values, "analytical_basis": ana_basis, "notes": study.notes,
             "reference_uncertainty": ref_unc,
             "cost": "native: wall_s = engine wall_seconds, output only at the first and last step, ledger "
                     "compiled out; reference codes: binary wall time, dumps removed, wall_s_no_startup = "
@@ -330,7 +264,6 @@ def run(args):
     figs = work_precision.make_figures(out)
     print()
     print(work_precision.summary_table(out))
-    for n in notes:
-        print(f"note: {n}")
+    study.print_notes()
     print(f"wrote {out / 'sweep.csv'}, {out / 'orders.csv'} and {len(figs)} figures")
     return 0

@@ -1,0 +1,141 @@
+"""A study: what `harness sweep` and `harness stability` share.
+
+A study runs every code:model of a selection (--codes, --models) that the
+codes offer for the case's normal law over a ladder of time steps, one run at
+a time into a directory that is read and removed (kept with --keep-runs), and
+writes its tables into one output directory:
+
+    with Study.from_args(args, default_out) as study:
+        for code, model in study.pairs(normal):
+            run = study.run(case_file, code, model, sets, name)   # a loaded Run
+            ...
+        study.write([("table.csv", frame, "%.8g"), ...])
+        study.print_notes()
+"""
+import argparse
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional
+
+import pandas as pd
+
+from harness.core.errors import HarnessError
+from harness.core.runs import load_run
+from harness.execution.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
+
+CODES = ("native", "liggghts", "lammps")
+#: tries of a run whose runner cannot be started (e.g. while it is being rebuilt), 3 s apart
+START_TRIES = 5
+
+
+def add_parser(sub, name, help_text, doc, out_default):
+    """The sub-command's parser with the study's arguments --codes, --models and --out."""
+    p = sub.add_parser(name, help=help_text, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated (default: all three)")
+    p.add_argument("--models", default=None,
+                   help="comma-separated tangential models (default: every native model but none)")
+    p.add_argument("--out", type=Path, help=f"output directory (default {out_default})")
+    return p
+
+
+def split(text, valid, what):
+    """The comma-separated items of `text`; one not in `valid` is a HarnessError."""
+    items = [s.strip() for s in text.split(",") if s.strip()]
+    for s in items:
+        if s not in valid:
+            raise HarnessError(f"unknown {what} '{s}' (valid: {', '.join(valid)})")
+    return items
+
+
+def offered(code, model, normal):
+    """None when `code` runs `model` with this normal law, else the reason it is skipped (reference/README.md)."""
+    if code == "native":
+        return None if model in NATIVE_MODELS else f"the native runner has no model {model}"
+    if model not in CODE_MODELS.get(code, []):
+        return f"{code} does not offer {model}"
+    if code == "lammps" and model == "lammps_linear_history" and normal != "hooke":
+        return "LAMMPS linear_history needs normal: hooke"
+    if code == "lammps" and model.startswith("lammps_mindlin") and normal != "hertz":
+        return f"LAMMPS {model} needs normal: hertz"
+    return None
+
+
+def time_sets(case, dt, steps):
+    """--set overrides for dt and the step count (time.steps or time.duration, as the case gives it)."""
+    t = case.case.get("time") or {}
+    if t.get("steps") is not None:
+        return [f"time.dt={dt!r}", f"time.steps={steps}"]
+    return [f"time.dt={dt!r}", f"time.duration={steps * dt!r}"]
+
+
+@dataclass
+class Study:
+    codes: list
+    models: list
+    out: Path
+    keep: Optional[Path] = None   # where the run directories are kept; None: each is removed once read
+    notes: list = field(default_factory=list)
+    tmp: Optional[Path] = None    # the study's temporary directory (while it is open)
+
+    @classmethod
+    def from_args(cls, args, default_out, keep=None):
+        codes = split(args.codes, CODES, "code")
+        models = split(args.models, NATIVE_MODELS, "model") if args.models else \
+            [m for m in NATIVE_MODELS if m != "none"]
+        out = args.out or default_out
+        out.mkdir(parents=True, exist_ok=True)
+        return cls(codes, models, out, keep)
+
+    def __enter__(self):
+        self.tmp = Path(tempfile.mkdtemp(prefix="demv_study_"))
+        return self
+
+    def __exit__(self, *exc):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+        return False
+
+    def pairs(self, normal, note=True):
+        """The (code, model) pairs of the selection that run with this normal law; the reference codes'
+        pairs that do not are noted as skipped (when `note`)."""
+        out = []
+        for code in self.codes:
+            for model in self.models:
+                why = offered(code, model, normal)
+                if why:
+                    if code != "native" and note:
+                        self.notes.append(f"skipped {code}:{model}: {why}")
+                    continue
+                out.append((code, model))
+        return out
+
+    def run(self, case_file, code, model, sets, name):
+        """Runs code:model on the case file with the --set overrides `sets` into the directory `name`
+        (under the kept runs, else under the temporary directory) and returns it loaded. Raises
+        HarnessError when the run fails, RunFormatError when its output cannot be read."""
+        d = (self.keep or self.tmp) / name
+        try:
+            for k in range(START_TRIES):
+                try:
+                    execute(case_file, RunSpec(code, model), sets, d)
+                    break
+                except OSError:
+                    if k == START_TRIES - 1:
+                        raise
+                    time.sleep(3.0)
+            return load_run(d)
+        finally:
+            if self.keep is None:
+                shutil.rmtree(d, ignore_errors=True)
+
+    def write(self, tables):
+        """Writes each (file name, DataFrame or list of row dicts, float format) into the output directory."""
+        for name, frame, float_format in tables:
+            frame = frame if isinstance(frame, pd.DataFrame) else pd.DataFrame(frame)
+            frame.to_csv(self.out / name, index=False, float_format=float_format)
+
+    def print_notes(self):
+        for n in self.notes:
+            print(f"note: {n}")
