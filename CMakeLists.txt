@@ -41,6 +41,8 @@ add_library(demv_core STATIC
   model/app/run_case.cpp
   model/app/resolved_case.cpp
   model/app/models_listing.cpp
+  model/app/replay.cpp
+  model/app/law_query.cpp
 )
 target_link_libraries(demv_core PUBLIC demv_kernel yaml-cpp)
 target_compile_options(demv_core PRIVATE ${DEMV_WARNINGS})

@@ -11,7 +11,7 @@ Dumped every step whatever output.every says (the ledger needs every step):
 compute pair/local's forces are NOT used: it re-evaluates the pair with the
 full-step velocities after final_integrate (pair_granular.cpp single()), not the
 force that moved the particles. The forces of the step are recovered from the
-per-atom forces and torques instead (contact_reconstruction.py).
+per-atom forces and torques instead (the replay recovers each contact from them: model/engine/replayer.h).
 """
 from .input_common import PAIRS_DUMP, TRAJECTORY_COLUMNS, Dialect, axis_plane, command
 from .input_common import script as skeleton

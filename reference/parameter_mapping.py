@@ -1,10 +1,10 @@
 """The ONE place where a case's physics becomes each reference code's input.
 
 Every number written into a LIGGGHTS or LAMMPS input comes from here, with the
-formula behind it. The target is always the native law (contact_law.py, i.e.
-model/kernel/normal_force.h): the mapping is right when the code computes the
-same forces as the native replica of it, and the converter checks that on
-every step. What a code's input means is taken from its installed sources
+formula behind it. The target is always the native law (model/kernel/normal_force.h):
+the mapping is right when the code computes the
+same forces as the native replica of it, and the replay (`demv replay`) checks
+that on every step. What a code's input means is taken from its installed sources
 (LIGGGHTS 3.8.0 headers in /usr/include/liggghts, LAMMPS 29Sep2021 update 2
 src/GRANULAR) and was measured where the name says something else (README.md).
 
@@ -71,7 +71,6 @@ from typing import Dict, List, Optional, Tuple
 
 from harness.core.errors import HarnessError
 
-from .contact_law import effective_mass
 
 LIGGGHTS_TANGENTIAL = {"liggghts_history": "history"}
 LAMMPS_TANGENTIAL = {
@@ -337,7 +336,7 @@ def liggghts_mapping(case) -> LiggghtsMapping:
                 elif ta.wall or tb.wall:
                     m_eff = tb.mass if ta.wall else ta.mass
                 else:
-                    m_eff = effective_mass(ta.mass, tb.mass)
+                    m_eff = ta.mass * tb.mass / (ta.mass + tb.mass)  # m*, as the code mixes it per type pair
                 kn = p.kn
                 kt = p.kt_factor * p.kn
                 if p.damping == "liggghts":

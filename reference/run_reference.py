@@ -1,42 +1,49 @@
 """`harness run CASE.yaml --code liggghts|lammps [--set ...] --out DIR`.
 
-1. reads the case through `demv resolve` (resolved_case.py),
+1. reads the case through `demv resolve` (harness.core.resolved_case),
 2. maps its physics to the code's input (parameter_mapping.py) and writes the
    script (liggghts_input.py / lammps_input.py),
 3. runs the Debian binary serially in a temporary directory (code_runner.py),
-4. reads its dumps (dumps.py), recovers per contact what the code did
-   (contact_reconstruction.py), rebuilds the energy ledger (ledger.py), and
-5. writes trajectory.csv, contacts.csv, energy.csv and summary.json into DIR in
-   the native formats (output_files.py).
+4. reads its dumps (dumps.py) into a steps file: what the code did at every
+   step (positions, velocities, the force and torque of every atom, its wall
+   forces, its tangential history and its list of touching pairs), and
+5. hands it to `demv replay` (model/app/replay.h): the kernel recovers each
+   contact's force, derives the elastic force, the slip state and lambda with
+   the replica model, books the ledger and the episodes and writes
+   trajectory.csv, contacts.csv, energy.csv and summary.json exactly as a
+   native run does. No physics is computed here.
 
 The temporary directory is removed after a successful run (kept with
 DEMV_KEEP_REFERENCE_RUN=1) and kept after a failure, whose message names it.
 """
+import json
 import os
 import shutil
 import sys
 import tempfile
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Dict
 
 import numpy as np
 
-from harness.core import resolved_case
+from harness.core import demv, resolved_case
 from harness.core.errors import HarnessError
 
 from . import code_runner, lammps_input, liggghts_input, parameter_mapping
-from .contact_reconstruction import CodeData, Reconstructor
 from .dumps import DumpError, per_atom_arrays, read_dump
 from .input_common import ATOMS_DUMP, PAIRS_DUMP, TRAJECTORY_COLUMNS
-from .ledger import Ledger
-from .output_files import RunFiles, summary_json
 
-# The per-atom forces must be explained by the recovered contact forces to this
-# relative accuracy; beyond it the converted contacts would be wrong (a missing
-# contact, a wrong lever arm): the run fails. Round-off gives ~1e-16.
-BALANCE_ERROR = 1e-8
-# The normal force of the law must match the recovered one: round-off, plus up to
-# 1e-10 mu of LAMMPS' unrotated history (contact_reconstruction.py).
-NORMAL_ERROR = 1e-8
+STEPS_FILE = "steps.demv"
+
+
+@dataclass
+class CodeData:
+    """The dumps of one run, as arrays (steps 0..N, particles in the case's order)."""
+    traj: np.ndarray  # (N+1, np, 15): x v w f t
+    pairs: Dict[int, list]  # step -> [(i, j, shear or None)] (i, j indices as the code lists them)
+    wall_force: Dict[int, np.ndarray]  # wall index -> (N+1, np, 3)
+    wall_history: Dict[int, np.ndarray]  # LIGGGHTS only: wall index -> (N+1, np, 3)
 
 
 def _pairs_by_step(dump, with_shear):
@@ -83,57 +90,35 @@ def load_lammps(case, mapping, directory):
     return CodeData(traj, _pairs_by_step(pairs_dump, False), wall_force, {})
 
 
-def features(case):
-    """The native required_features (model/engine/run_scene.cpp)."""
-    f = []
-    if case.output_energy:
-        f.append("ledger")
-    rotation = case.tangential != "none" or any(any(c != 0.0 for c in p.angular_velocity) for p in case.particles)
-    if rotation:
-        f.append("rotation")
-    if case.walls:
-        f.append("walls")
-    if any(c != 0.0 for c in case.gravity):
-        f.append("gravity")
-    return f
-
-
-def convert(case, code, data, out_dir, code_run):
-    feats = features(case)
-    rec = Reconstructor(case, code, data)
-    ledger = Ledger(case, rotation="rotation" in feats, gravity="gravity" in feats)
-    files = RunFiles(out_dir, case.output_energy)
-    try:
+def write_steps(path: Path, code: str, case, data: CodeData) -> None:
+    """The steps file `demv replay` reads (its format: model/app/replay.h). Numbers as repr(): exact."""
+    nump, nwall = len(case.particles), len(case.walls)
+    zero = np.zeros((case.steps + 1, nump, 3))
+    with open(path, "w", newline="\n") as f:
+        f.write(f"demv-steps 1\ncode {code}\nparticles {nump}\nwalls {nwall}\n")
         for k in range(case.steps + 1):
-            s = rec.step(k)
-            ledger.book_step(s, rec)
-            if k % case.output_every:
-                continue
-            time = k * case.dt
-            for p in case.particles:
-                q = p.index
-                files.trajectory(k, time, p.id, s.x[q], s.v[q], s.w[q], s.f[q], s.t[q])
-            for c in s.contacts:
-                files.contact(k, time, c)
-            if case.output_energy:
-                files.energy(k, time, ledger.row())
-        if rec.checks.max_balance_residual > BALANCE_ERROR:
-            raise HarnessError(
-                f"the {code} forces are not explained by its contacts: at step {rec.checks.worst_step} the "
-                f"per-atom force balance leaves {rec.checks.max_balance_residual:.3e} of the force scale "
-                f"(allowed {BALANCE_ERROR:g}); the parameter mapping or the contact list is wrong")
-        if rec.checks.max_normal_mismatch > NORMAL_ERROR:
-            raise HarnessError(
-                f"the {code} normal force differs from the native law by {rec.checks.max_normal_mismatch:.3e} of the "
-                f"contact force (allowed {NORMAL_ERROR:g}): the parameter mapping is wrong for this case")
-        p0 = case.pair(0, 0)
-        detail = {"normal": p0.normal, "damping": p0.damping, "limit_force": p0.limit_force, "features": feats}
-        files.finish(summary_json(case, detail, code_run.wall_seconds, ledger.episodes,
-                                  ledger if case.output_energy else None, code, code_run.version))
-    except BaseException:
-        files.abandon()
-        raise
-    return rec, ledger
+            lines = [f"step {k}"]
+            for row in data.traj[k].tolist():
+                lines.append("a " + " ".join(map(repr, row)))
+            for w in case.walls:
+                force = data.wall_force[w.index][k].tolist()
+                history = data.wall_history.get(w.index, zero)[k].tolist()
+                for p in range(nump):
+                    lines.append("w " + " ".join(map(repr, force[p] + history[p])))
+            for (a, b, shear) in data.pairs.get(k, []):
+                sx, sy, sz = shear if shear is not None else (0.0, 0.0, 0.0)
+                lines.append(f"c {a} {b} {sx!r} {sy!r} {sz!r}")
+            f.write("\n".join(lines) + "\n")
+        f.write("end\n")
+
+
+def replay(case_path, overrides, code, steps_path: Path, out_dir: Path, code_run) -> dict:
+    """`demv replay`: the native outputs from the steps file; returns summary.json."""
+    args = ["replay", case_path] + [x for o in overrides for x in ("--set", o)]
+    args += ["--code", code, "--steps", steps_path, "--out", out_dir,
+             "--wall-seconds", repr(code_run.wall_seconds), "--code-version", code_run.version]
+    demv.call(args, what=f"converting the {code} run")
+    return json.loads((Path(out_dir) / "summary.json").read_text())
 
 
 def run(case_path, code, overrides, out_dir, quiet=False):
@@ -157,7 +142,12 @@ def run(case_path, code, overrides, out_dir, quiet=False):
         except DumpError as e:
             raise HarnessError(f"{e}\n  (run kept in {work}); last lines of the {code} log:\n"
                                f"{code_runner.log_tail(work)}") from None
-        rec, ledger = convert(case, code, data, Path(out_dir), code_run)
+        steps_path = work / STEPS_FILE
+        write_steps(steps_path, code, case, data)
+        try:
+            summary = replay(case_path, overrides, code, steps_path, Path(out_dir), code_run)
+        except HarnessError as e:
+            raise HarnessError(f"{e}\n  (the {code} run is kept in {work})") from None
     except HarnessError as e:
         keep = True
         if str(work) not in str(e):
@@ -172,17 +162,19 @@ def run(case_path, code, overrides, out_dir, quiet=False):
             shutil.rmtree(work, ignore_errors=True)
     if quiet:
         return 0
-    c = rec.checks
+    c = summary["replay_checks"]
+    energy = summary["energy"]
     print(f"{case.name}: {code} ({code_run.version.split(',')[0]}), {case.tangential}, {case.steps} steps of "
-          f"{case.dt:.6g} s, {len(ledger.episodes)} contact episode(s), {code_run.wall_seconds:.3f} s -> {out_dir}")
-    if case.output_energy and ledger.e0:
-        print(f"  E0 = {ledger.e0:.6g} J, max|residual|/E0 = {ledger.max_abs_residual / abs(ledger.e0):.3e}, "
-              f"lost_at_separation/E0 = {ledger.terms['lost_at_separation'] / abs(ledger.e0):.3e}")
-    print(f"  force balance of the recovered contacts: {c.max_balance_residual:.1e}, "
-          f"normal force vs the law: {c.max_normal_mismatch:.1e}"
-          + (f"; {c.state_disagreements} step(s) where the code's history contradicts the slip rule"
-             if c.state_disagreements else "")
-          + (f"; {c.underdetermined_steps} underdetermined step(s)" if c.underdetermined_steps else ""))
+          f"{case.dt:.6g} s, {len(summary['contacts'])} contact episode(s), {code_run.wall_seconds:.3f} s -> {out_dir}")
+    if energy and energy["E0"]:
+        e0 = abs(energy["E0"])
+        print(f"  E0 = {energy['E0']:.6g} J, max|residual|/E0 = {energy['max_abs_residual'] / e0:.3e}, "
+              f"lost_at_separation/E0 = {energy['lost_at_separation'] / e0:.3e}")
+    print(f"  force balance of the recovered contacts: {c['max_balance_residual']:.1e}, "
+          f"normal force vs the law: {c['max_normal_mismatch']:.1e}"
+          + (f"; {int(c['state_disagreements'])} step(s) where the code's history contradicts the slip rule"
+             if c["state_disagreements"] else "")
+          + (f"; {int(c['underdetermined_steps'])} underdetermined step(s)" if c["underdetermined_steps"] else ""))
     if keep:
         print(f"  the {code} run is kept in {work}")
     return 0

@@ -42,6 +42,7 @@ from typing import List, Optional
 import numpy as np
 
 from harness.analysis import analytical
+from harness.core import demv
 
 #: the tangential mass of a contact between free spheres, in units of m*
 TANGENTIAL_MASS_FACTOR = 2.0 / 7.0
@@ -184,8 +185,6 @@ def _ballistic_wall(x, v, r, point, normal, gravity):
 def first_touches(case) -> List[Touch]:
     """Every pair that touches when moved ballistically, with its normal approach speed at touch.
     `case` is a reference.resolved_case.ResolvedCase."""
-    from reference.contact_law import normal_law
-
     ps = case.particles
     out = []
     for a in range(len(ps)):
@@ -211,7 +210,7 @@ def first_touches(case) -> List[Touch]:
     for c in out:
         vn = c.normal_speed
         if c.initial_overlap > 0.0:
-            law = normal_law(case.pair(*c.materials), c.initial_overlap, c.r_eff, c.m_eff)
+            law = demv.normal_law(case.pair(*c.materials), [(c.initial_overlap, c.r_eff, c.m_eff, 0.0)])[0]
             c.impact_speed = math.sqrt(vn * vn + 2.0 * law.potential / c.m_eff)
         else:
             c.impact_speed = max(vn, 0.0)
@@ -221,15 +220,13 @@ def first_touches(case) -> List[Touch]:
 def contact_limits(pair, r_eff, m_eff, v, tangential=True):
     """Contact time, peak stiffness and oscillator limits of one contact at impact speed v.
     `pair` is a reference.resolved_case.PairParameters."""
-    from reference.contact_law import normal_law
-
     if pair.normal == "hertz":
         delta = hertz_max_overlap(r_eff, m_eff, pair.youngs_eff, v)
-        law = normal_law(pair, delta, r_eff, m_eff)
+        law = demv.normal_law(pair, [(delta, r_eff, m_eff, 0.0)])[0]
         t_c, formula = hertz_contact_time(r_eff, m_eff, pair.youngs_eff, v), "hertz"
     else:
         delta = v / math.sqrt(pair.kn / m_eff)  # undamped peak; k is constant anyway
-        law = normal_law(pair, delta, r_eff, m_eff)
+        law = demv.normal_law(pair, [(delta, r_eff, m_eff, 0.0)])[0]
         t_c, formula = linear_contact_time(pair.kn, m_eff, law.gamma_n), "linear"
     zn = damping_ratio(law.gamma_n, m_eff, law.sn)
     dn, dnd = oscillator_dt(law.sn, m_eff, zn)

@@ -2,18 +2,22 @@
 //   demv run CASE.yaml [--set key.path=value ...] [--out DIR]
 //   demv suite [--out DIR] CASE.yaml ...   every case with every native tangential model
 //   demv resolve CASE.yaml [--set ...]     the validated case and its derived numbers, as JSON
+//   demv replay CASE.yaml --code C --steps FILE --out DIR   a reference run through the kernel (replay.h)
 //   demv models [--json]                   the model registry (table or JSON)
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "../case/case.h"
 #include "../case/case_error.h"
+#include "law_query.h"
 #include "models_listing.h"
 #include "number_format.h"
+#include "replay.h"
 #include "resolved_case.h"
 #include "run_case.h"
 
@@ -27,6 +31,9 @@ constexpr const char* kUsage =
     "  demv run CASE.yaml [--set key.path=value ...] [--out DIR]\n"
     "  demv suite [--out DIR] CASE.yaml ...\n"
     "  demv resolve CASE.yaml [--set key.path=value ...]   the validated case as JSON\n"
+    "  demv replay CASE.yaml --code liggghts|lammps --steps FILE --out DIR [--set ...]\n"
+    "              [--wall-seconds S] [--code-version TEXT]   a reference run's dumps -> the native outputs\n"
+    "  demv law < QUERY.json   the normal slot at given contact states (law_query.h)\n"
     "  demv models [--json]   the tangential models: history, friction limit, offered by\n";
 
 int usage_error(const std::string& why) {
@@ -90,6 +97,40 @@ int cmd_resolve(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// demv replay CASE.yaml --code liggghts|lammps --steps FILE --out DIR [--set ...]
+///   [--wall-seconds S] [--code-version TEXT]
+int cmd_replay(const std::vector<std::string>& args) {
+  std::vector<std::string> rest;
+  std::string code, steps, version, wall = "0";
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    std::string* target = args[k] == "--code"           ? &code
+                          : args[k] == "--steps"        ? &steps
+                          : args[k] == "--code-version" ? &version
+                          : args[k] == "--wall-seconds" ? &wall
+                                                        : nullptr;
+    if (!target) {
+      rest.push_back(args[k]);
+      continue;
+    }
+    if (k + 1 >= args.size()) return usage_error("replay: " + args[k] + " needs a value");
+    *target = args[++k];
+  }
+  CaseArguments a;
+  if (const std::string why = parse_case_arguments(rest, true, a); !why.empty()) return usage_error("replay: " + why);
+  if (code != "liggghts" && code != "lammps") return usage_error("replay: --code must be liggghts or lammps");
+  if (steps.empty() || a.out.empty()) return usage_error("replay: needs --steps FILE and --out DIR");
+  double wall_seconds = 0.0;
+  try {
+    wall_seconds = std::stod(wall);
+  } catch (const std::exception&) {
+    return usage_error("replay: --wall-seconds '" + wall + "' is not a number");
+  }
+  const Case c = load_case(a.file, a.overrides);
+  replay_case(c, code == "liggghts" ? ReferenceCode::liggghts : ReferenceCode::lammps, steps, a.out, wall_seconds,
+              version);
+  return 0;
+}
+
 int cmd_suite(const std::vector<std::string>& args) {
   std::string out = "runs/suite";
   std::vector<std::string> files;
@@ -135,6 +176,12 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "suite") return cmd_suite(args);
     if (cmd == "resolve") return cmd_resolve(args);
+    if (cmd == "replay") return cmd_replay(args);
+    if (cmd == "law") {
+      if (!args.empty()) return usage_error("law reads its query from standard input and takes no arguments");
+      std::cout << answer_law_query(std::string(std::istreambuf_iterator<char>(std::cin), {}));
+      return 0;
+    }
     if (cmd == "models") {
       if (args.size() > 1 || (args.size() == 1 && args[0] != "--json")) return usage_error("models takes only --json");
       std::cout << (args.empty() ? models_table() : models_json());

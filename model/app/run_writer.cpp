@@ -106,8 +106,8 @@ void RunWriter::on_step(const StepView& view) {
   }
 }
 
-void RunWriter::finish(const Case& c, const RunResult& result, double wall_seconds) {
-  const std::string summary = summary_json(c, result, energy_, wall_seconds);
+void RunWriter::finish(const Case& c, const RunResult& result, double wall_seconds, const CodeProvenance* code) {
+  const std::string summary = summary_json(c, result, energy_, wall_seconds, code);
   {
     std::ofstream f(temporary_name(dir_ / "summary.json"), std::ios::binary | std::ios::trunc);
     f << summary;
@@ -120,7 +120,16 @@ void RunWriter::finish(const Case& c, const RunResult& result, double wall_secon
   fs::rename(temporary_name(dir_ / "summary.json"), dir_ / "summary.json");
 }
 
-std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds) {
+void RunWriter::abandon() {
+  for (auto* f : {&trajectory_, &contacts_, &energy_file_})
+    if (f->is_open()) f->close();
+  std::error_code ignored;
+  for (const char* name : {"trajectory.csv", "contacts.csv", "energy.csv", "summary.json"})
+    fs::remove(temporary_name(dir_ / name), ignored);
+}
+
+std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds,
+                         const CodeProvenance* code) {
   JsonWriter j;
   j.begin_object();
   j.key("case");
@@ -191,6 +200,19 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
     j.number(l.total());
     j.key("residual");
     j.number(l.total() - energy.e0);
+    j.end_object();
+  }
+  if (code) {
+    j.key("code");
+    j.string(code->code);
+    j.key("code_version");
+    j.string(code->code_version);
+    j.key("replay_checks");
+    j.begin_object();
+    for (const auto& [name, value] : code->checks) {
+      j.key(name);
+      j.number(value);
+    }
     j.end_object();
   }
   j.end_object();

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../case/case.h"
 #include "../engine/observer.h"
@@ -26,12 +28,21 @@ struct EnergySummary {
   double max_abs_residual = 0.0;
 };
 
+/// What summary.json says of a run replayed from a reference code (replay.h).
+struct CodeProvenance {
+  std::string code;          // liggghts | lammps
+  std::string code_version;  // the first line of the code's log
+  std::vector<std::pair<std::string, double>> checks;  // the replay's checks, by name
+};
+
 class RunWriter : public StepObserver {
  public:
   RunWriter(std::filesystem::path dir, long every, bool energy);
   void on_step(const StepView& view) override;
   /// Writes summary.json and renames every file into place.
-  void finish(const Case& c, const RunResult& result, double wall_seconds);
+  void finish(const Case& c, const RunResult& result, double wall_seconds, const CodeProvenance* code = nullptr);
+  /// Closes and removes the partial files (after a failure).
+  void abandon();
   const EnergySummary& energy() const { return energy_; }
 
  private:
@@ -48,6 +59,7 @@ class RunWriter : public StepObserver {
 std::filesystem::path temporary_name(const std::filesystem::path& final_path);
 
 /// summary.json as text.
-std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds);
+std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds,
+                         const CodeProvenance* code = nullptr);
 
 }  // namespace demv

@@ -35,6 +35,7 @@ template <bool ForceHistory, bool Rescale>
 struct LammpsTangential {
   static constexpr std::size_t history_size = Rescale ? 4 : 3;
   static constexpr ArmConvention arms = ArmConvention::lammps;
+  static constexpr bool force_history = ForceHistory;  // h is the force itself, not a displacement
 
   static Vec3 elastic_force(const Vec3& h, double kt) { return ForceHistory ? h : Vec3(-kt * h); }
 

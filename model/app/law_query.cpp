@@ -1,0 +1,86 @@
+#include "law_query.h"
+
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "../kernel/normal_force.h"
+#include "json_writer.h"
+
+namespace demv {
+
+namespace {
+
+double number_field(const YAML::Node& n, const char* key) {
+  const YAML::Node v = n[key];
+  if (!v || !v.IsScalar()) throw std::runtime_error(std::string("demv law: pair field '") + key + "' is missing");
+  try {
+    return v.as<double>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(std::string("demv law: pair field '") + key + "' is not a number");
+  }
+}
+
+template <std::size_t N>
+int name_index(const YAML::Node& n, const char* key, const std::array<std::string_view, N>& names) {
+  const YAML::Node v = n[key];
+  if (!v || !v.IsScalar()) throw std::runtime_error(std::string("demv law: pair field '") + key + "' is missing");
+  const std::string s = v.as<std::string>();
+  for (std::size_t k = 0; k < N; ++k)
+    if (names[k] == s) return static_cast<int>(k);
+  throw std::runtime_error(std::string("demv law: pair field '") + key + "' has the unknown value '" + s + "'");
+}
+
+NormalParameters parameters_of(const YAML::Node& pair) {
+  if (!pair || !pair.IsMap()) throw std::runtime_error("demv law: the query needs a 'pair' object");
+  NormalParameters p;
+  p.law = static_cast<NormalLaw>(name_index(pair, "normal", kNormalLawNames));
+  p.damping = static_cast<DampingModel>(name_index(pair, "damping", kDampingModelNames));
+  p.kn = number_field(pair, "kn");
+  p.youngs_eff = number_field(pair, "youngs_eff");
+  p.shear_eff = number_field(pair, "shear_eff");
+  p.beta = number_field(pair, "beta");
+  p.damping_coefficient = number_field(pair, "damping_coefficient_applied");
+  p.kt_factor = number_field(pair, "kt_factor");
+  const YAML::Node r = pair["tangential_damping_ratio"];
+  p.tangential_damping_ratio = (!r || r.IsNull()) ? -1.0 : number_field(pair, "tangential_damping_ratio");
+  const YAML::Node lf = pair["limit_force"];
+  p.limit_force = lf && lf.IsScalar() && lf.as<std::string>() == "true";
+  return p;
+}
+
+}  // namespace
+
+std::string answer_law_query(const std::string& query_json) {
+  YAML::Node q;
+  try {
+    q = YAML::Load(query_json);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("demv law: the query is not valid JSON: ") + e.what());
+  }
+  const NormalParameters p = parameters_of(q["pair"]);
+  const YAML::Node queries = q["queries"];
+  if (!queries || !queries.IsSequence()) throw std::runtime_error("demv law: the query needs a 'queries' list");
+  JsonWriter j;
+  j.begin_array();
+  for (const YAML::Node& item : queries) {
+    if (!item.IsSequence() || item.size() != 4)
+      throw std::runtime_error("demv law: each query is [overlap, r_eff, m_eff, vn]");
+    const NormalResult r =
+        normal_force(p, item[0].as<double>(), item[1].as<double>(), item[2].as<double>(), item[3].as<double>());
+    j.begin_object();
+    const std::pair<const char*, double> fields[] = {
+        {"a", r.a},           {"kn", r.kn},           {"sn", r.sn},     {"f_elastic", r.f_elastic},
+        {"f_damping", r.f_damping}, {"f_total", r.f_total}, {"gamma_n", r.gamma_n}, {"kt", r.kt},
+        {"gamma_t", r.gamma_t}, {"potential", r.potential}};
+    for (const auto& [k, v] : fields) {
+      j.key(k);
+      j.number(v);
+    }
+    j.end_object();
+  }
+  j.end_array();
+  return j.str() + "\n";
+}
+
+}  // namespace demv
