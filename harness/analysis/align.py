@@ -18,6 +18,7 @@ PARTICLE_QUANTITIES = ["x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", 
 @dataclass
 class Aligned:
     times: np.ndarray
+    steps: np.ndarray  # the first run's step at each of `times`
     a: dict          # particle id -> DataFrame of PARTICLE_QUANTITIES on `times`
     b: dict
     interpolated: bool
@@ -39,10 +40,11 @@ def align(a: Run, b: Run) -> Aligned:
     ta, tb = pa0.time.values, pb0.time.values
     same = _same_grid(ta, tb)
     if same:
-        times = ta
+        times, steps = ta, pa0.step.values
     else:
         lo, hi = max(ta[0], tb[0]), min(ta[-1], tb[-1])
-        times = ta[(ta >= lo) & (ta <= hi)]
+        inside = (ta >= lo) & (ta <= hi)
+        times, steps = ta[inside], pa0.step.values[inside]
     out_a, out_b = {}, {}
     for pid in ids:
         pa, pb = a.particle(pid), b.particle(pid)
@@ -57,4 +59,4 @@ def align(a: Run, b: Run) -> Aligned:
         cols = [c for c in ea.columns if c not in ("step", "time")]
         ea = _on(times, ea.time.values, ea, cols)
         eb = _on(times, eb.time.values, eb, cols)
-    return Aligned(times=times, a=out_a, b=out_b, interpolated=not same, energy_a=ea, energy_b=eb)
+    return Aligned(times=times, steps=steps, a=out_a, b=out_b, interpolated=not same, energy_a=ea, energy_b=eb)

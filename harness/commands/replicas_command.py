@@ -2,22 +2,32 @@
 
 Runs each case's replica pairs (its `oracles.cross_code.replicas`): the native
 replica of a reference code's model and that code itself, on the same case,
-and prints the agreement table: max relative error of positions (against the
+and prints the agreement table (harness/analysis/diff.py, the one comparator),
+max over every dumped step of the relative error of positions (against the
 displacement over the run), velocities and angular velocities (against their
-largest magnitude) over every dumped step, and whether every contact starts
-and ends at the same steps. With --check, exits non-zero when a pair misses
-its tolerance, saying which number and by how much.
+largest magnitude), of every energy.csv column (against |E0|, with the step and
+column of the largest) and of the contact forces fn and ft (against their
+largest magnitude, with the step and contact i-j of the largest), and whether
+every contact starts and ends at the same steps. With --check, exits non-zero
+when a pair misses its tolerance, saying which number and by how much.
 """
 import json
 import sys
 import tempfile
 from pathlib import Path
 
+from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.core import paths
 from harness.core.errors import HarnessError
+from harness.core.runs import load_run
 from harness.execution.execute import RunSpec, execute
 from harness.verification.oracles import Replica, load_oracles
-from reference.compare_tool import compare_runs
+
+#: the table's columns: (title, key of the row, width, number format)
+COLUMNS = [("x", "x", 9, ".2e"), ("v", "v", 9, ".2e"), ("w", "w", 9, ".2e"),
+           ("max_rel_err_energy", "max_rel_err_energy", 18, ".2e"), ("energy_step", "energy_step", 11, "d"),
+           ("energy_where", "energy_where", 18, "s"), ("max_rel_err_force", "max_rel_err_force", 17, ".2e"),
+           ("force_step", "force_step", 10, "d"), ("force_where", "force_where", 11, "s")]
 
 
 def register(sub):
@@ -30,10 +40,36 @@ def register(sub):
     p.set_defaults(func=run)
 
 
-def agreement(case, replica, out_dir):
+def agreement(case, replica, out_dir, tolerance):
+    """The row of the table: the native replica against the code, and the failed verdicts."""
     native = execute(case, RunSpec("native", replica.model), [], out_dir / f"native__{replica.model}")
     ref = execute(case, RunSpec(replica.code, replica.model), [], out_dir / f"{replica.code}__{replica.model}")
-    return compare_runs(ref, native)
+    d = diff_runs(load_run(native, label=f"native:{replica.model}"), load_run(ref, label=replica.label))
+    row = {"steps": d["steps"], "x": d["max_rel_x"], "v": d["max_rel_v"], "w": d["max_rel_w"],
+           "max_rel_err_energy": d.get("max_rel_energy"), "energy_step": d.get("energy_step"),
+           "energy_where": d.get("energy_where"), "max_rel_err_force": d.get("max_rel_force"),
+           "force_step": d.get("force_step"), "force_where": d.get("force_where"),
+           "contact_steps_equal": d["contact_steps_equal"],
+           "contacts": {k: (code, nat) for k, (nat, code) in d["contacts"].items()}}  # the code's steps first
+    where = {"x": d["x_where"], "v": d["v_where"], "w": d["w_where"], "energy": d.get("energy_where"),
+             "force": d.get("force_where")}
+    steps = {"x": d["x_step"], "v": d["v_step"], "w": d["w_step"], "energy": d.get("energy_step"),
+             "force": d.get("force_step")}
+    failed = []
+    for name, value, passed in replica_verdicts(d, tolerance):
+        if passed:
+            continue
+        if name == "contact_steps_equal":
+            failed.append(f"contact steps DIFFER (code, native): {row['contacts']}")
+        else:
+            q = name.rsplit("_", 1)[1]
+            failed.append(f"{name} {value:.3e} at step {steps[q]}, {where[q]} (tolerance {tolerance:.1e})")
+    return row, failed
+
+
+def _cell(row, key, width, spec):
+    v = None if row is None else row.get(key)
+    return f"{'-' if v is None else format(v, spec):>{width}}"
 
 
 def run(args):
@@ -46,30 +82,27 @@ def run(args):
             pairs = [Replica(*p.split(":", 1)) for p in args.pair] if args.pair else oracles.replicas
             for rep in pairs:
                 try:
-                    r = agreement(case, rep, base / case.stem)
+                    r, failed = agreement(case, rep, base / case.stem, oracles.replica_tolerance)
                 except HarnessError as e:
                     failures.append(f"{case.name} {rep.label}: {e}")
-                    rows.append((case.stem, rep.label, None, oracles.replica_tolerance))
+                    rows.append((case.stem, rep.label, None, oracles.replica_tolerance, False))
                     continue
-                rows.append((case.stem, rep.label, r, oracles.replica_tolerance))
-                worst = max(r["x"], r["v"], r["w"])
-                if worst > oracles.replica_tolerance or not r["contact_steps_equal"]:
-                    failures.append(
-                        f"{case.name} {rep.label}: max rel err x {r['x']:.3e}, v {r['v']:.3e}, w {r['w']:.3e} "
-                        f"(tolerance {oracles.replica_tolerance:.1e}); contact steps "
-                        f"{'equal' if r['contact_steps_equal'] else 'DIFFER: ' + str(r['contacts'])}")
-        print(f"{'case':<28} {'pair':<36} {'x':>9} {'v':>9} {'w':>9}  contact steps  verdict")
-        for case, label, r, tol in rows:
+                rows.append((case.stem, rep.label, r, oracles.replica_tolerance, not failed))
+                failures += [f"{case.name} {rep.label}: {f}" for f in failed]
+        print(f"{'case':<28} {'pair':<36} " + " ".join(f"{t:>{w}}" for t, _, w, _ in COLUMNS)
+              + "  contact steps  verdict")
+        for case, label, r, tol, ok in rows:
+            cells = " ".join(_cell(r, key, w, spec) for _, key, w, spec in COLUMNS)
             if r is None:
-                print(f"{case:<28} {label:<36} {'-':>9} {'-':>9} {'-':>9}  {'-':<13}  ERROR")
+                print(f"{case:<28} {label:<36} {cells}  {'-':<13}  ERROR")
                 continue
-            ok = max(r["x"], r["v"], r["w"]) <= tol and r["contact_steps_equal"]
-            print(f"{case:<28} {label:<36} {r['x']:>9.2e} {r['v']:>9.2e} {r['w']:>9.2e}  "
-                  f"{'equal' if r['contact_steps_equal'] else 'DIFFER':<13}  {'pass' if ok else 'FAIL'}")
+            print(f"{case:<28} {label:<36} {cells}  {'equal' if r['contact_steps_equal'] else 'DIFFER':<13}  "
+                  f"{'pass' if ok else 'FAIL'}")
         if args.out:
             args.out.mkdir(parents=True, exist_ok=True)
             (args.out / "replicas.json").write_text(json.dumps(
-                [{"case": c, "pair": l, "tolerance": t, **(r or {"error": True})} for c, l, r, t in rows], indent=1))
+                [{"case": c, "pair": l, "tolerance": t, **(r or {"error": True})} for c, l, r, t, _ in rows],
+                indent=1))
     for f in failures:
         print(f"harness: {f}", file=sys.stderr)
     return 1 if (failures and args.check) else 0

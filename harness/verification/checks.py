@@ -3,8 +3,8 @@ from dataclasses import dataclass
 
 from harness.analysis import analytical
 from harness.analysis.comparator import relative_error
+from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
-from reference.compare_tool import compare_runs
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02}
 #: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
@@ -105,18 +105,17 @@ def energy_checks(oracles, runs):
 
 
 def replica_checks(oracles, runs):
+    """The replica gate (diff.replica_verdicts: x, v, w, energy, force, contact steps) of every replica pair."""
     out = []
     for rep in oracles.replicas:
         ref, nat = runs.get(rep.label), runs.get(f"native:{rep.model}")
         if ref is None or nat is None or isinstance(ref, str) or isinstance(nat, str):
             out.append(Check("cross_code", rep.label, "run", 0.0, 1.0, 0.0, False))
             continue
-        r = compare_runs(ref.path, nat.path)
-        for q in ("x", "v", "w"):
-            out.append(Check("cross_code", rep.label, f"max_rel_err_{q}", r[q], 0.0, oracles.replica_tolerance,
-                             r[q] <= oracles.replica_tolerance))
-        out.append(Check("cross_code", rep.label, "contact_steps_equal", float(r["contact_steps_equal"]), 1.0, 0.0,
-                         bool(r["contact_steps_equal"])))
+        for quantity, value, passed in replica_verdicts(diff_runs(nat, ref), oracles.replica_tolerance):
+            steps = quantity == "contact_steps_equal"
+            out.append(Check("cross_code", rep.label, quantity, value, 1.0 if steps else 0.0,
+                             0.0 if steps else oracles.replica_tolerance, passed))
     return out
 
 

@@ -5,7 +5,7 @@
       analytical_tolerance: 0.005          # relative, default per oracle
       energy_closure: {models: [proposed], max_residual: 1.0e-4}
       cross_code:
-        tolerance: 1.0e-9                  # replica vs reference code, x, v, w
+        tolerance: 1.0e-9                  # replica vs reference code: x, v, w, energy, forces
         replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, ...]
       known_deviations:                    # checks that fail for a stated physical reason
         - {oracle: rigid_body_sliding, run: native:proposed, quantity: spin, reason: "..."}
