@@ -69,9 +69,12 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
+from harness.core import models as registry
 from harness.core.errors import HarnessError
 
 
+# the codes' keyword of each tangential model they offer (which they offer, with which normal law: the model
+# registry, harness/core/models.py)
 LIGGGHTS_TANGENTIAL = {"liggghts_history": "history"}
 LAMMPS_TANGENTIAL = {
     "lammps_linear_history": "linear_history",
@@ -253,10 +256,25 @@ def _ratio(p) -> Optional[float]:
     return math.sqrt(p.kt_factor * 8.0 * p.shear_eff / (2.0 * p.youngs_eff))
 
 
+def check_offered(code, case, keywords):
+    """The code's keyword of the case's tangential model; a HarnessError when the model registry says the
+    code does not offer it with the case's normal law (or the mapping has no keyword for it)."""
+    normal = case.pair(0, 0).normal
+    why = registry.offer_problem(code, case.tangential, normal)
+    if why:
+        others = [c for c in registry.REFERENCE_CODES if c != code and
+                  registry.model(case.tangential).offered(c, normal)] if case.tangential in registry.names() else []
+        raise HarnessError(f"{why}; with normal: {normal} it offers contact.tangential="
+                           f"{', '.join(registry.offered(code, normal)) or 'nothing'}: run the case with --code "
+                           + " or --code ".join(["native"] + others))
+    if case.tangential not in keywords:
+        raise HarnessError(f"the model registry says {code} offers {case.tangential}, but reference/"
+                           f"parameter_mapping.py has no {code} keyword for it")
+    return keywords[case.tangential]
+
+
 def liggghts_mapping(case) -> LiggghtsMapping:
-    if case.tangential not in LIGGGHTS_TANGENTIAL:
-        raise HarnessError(f"LIGGGHTS runs only contact.tangential=liggghts_history (its `tangential history`); "
-                           f"the case has '{case.tangential}': run it with --code lammps or native")
+    check_offered("liggghts", case, LIGGGHTS_TANGENTIAL)
     pairs = [case.pair(a, b) for a in range(len(case.materials)) for b in range(len(case.materials))]
     normal = pairs[0].normal
     damping = pairs[0].damping
@@ -424,25 +442,15 @@ def _lammps_model(case, p, mats, wall: bool) -> Tuple[str, List[MappingNote]]:
         normal = f"hooke {num(p.kn)} {num(coefficient)}"
         notes.append(MappingNote(f"{where} hooke kn", num(p.kn), "k_n"))
     notes.append(MappingNote(f"{where} damping {damping}", num(coefficient), dnote))
-    model = LAMMPS_TANGENTIAL.get(case.tangential)
-    if model is None:
-        raise HarnessError(f"LAMMPS has no counterpart of contact.tangential='{case.tangential}' "
-                           f"(available: {', '.join(LAMMPS_TANGENTIAL)}); run it with --code native"
-                           + (" or --code liggghts" if case.tangential == "liggghts_history" else ""))
+    model = LAMMPS_TANGENTIAL[case.tangential]  # lammps_mapping checked the offer
     if model == "linear_nohistory":
         tangential = "linear_nohistory 0.0 0.0"
     else:
         xgt = _ratio(p)
-        if model == "linear_history":
-            if p.normal != "hooke":
-                raise HarnessError("LAMMPS linear_history has a constant k_t: it reproduces the native "
-                                   "lammps_linear_history only with normal: hooke (k_t = kappa k_n)")
+        if model == "linear_history":  # constant k_t: offered with hooke only
             kt = p.kt_factor * p.kn
             ktnote = "kt = kappa k_n"
-        else:
-            if p.normal != "hertz":
-                raise HarnessError(f"LAMMPS {model} has k_t = kt a (a = sqrt(R* delta)): it reproduces the native "
-                                   f"{case.tangential} only with normal: hertz")
+        else:  # k_t = kt a (a = sqrt(R* delta)): offered with hertz only
             kt = p.kt_factor * 8.0 * p.shear_eff
             ktnote = "kt = kappa 8 G* (LAMMPS: k_t = kt a)"
         tangential = f"{model} {num(kt)} {num(xgt)} {num(case.friction)}"
@@ -457,6 +465,7 @@ def _lammps_model(case, p, mats, wall: bool) -> Tuple[str, List[MappingNote]]:
 
 
 def lammps_mapping(case) -> LammpsMapping:
+    check_offered("lammps", case, LAMMPS_TANGENTIAL)
     nt = len(case.materials)
     pair_coeffs = {}
     notes = []

@@ -43,6 +43,7 @@ import numpy as np
 
 from harness.analysis import analytical
 from harness.core import demv
+from harness.core import models as registry
 
 #: the tangential mass of a contact between free spheres, in units of m*
 TANGENTIAL_MASS_FACTOR = 2.0 / 7.0
@@ -255,7 +256,7 @@ def predict(case, until=None) -> Prediction:
     if not touches:
         raise ValueError(f"{case.name}: no pair touches (moved ballistically) before {until:.4g} s: "
                          "no contact to predict for")
-    tangential = case.tangential != "none" and case.friction > 0.0
+    tangential = registry.model(case.tangential).tangential_force and case.friction > 0.0
     rows = []
     for t in touches:
         lim = contact_limits(case.pair(*t.materials), t.r_eff, t.m_eff, t.impact_speed, tangential)

@@ -13,6 +13,7 @@ import shutil
 from pathlib import Path
 
 from harness.analysis import stability, work_precision
+from harness.core import models as registry
 from harness.core import paths
 from harness.execution.case_runs import print_progress
 from harness.report import plots
@@ -34,18 +35,28 @@ def register(sub):
     p.set_defaults(func=run)
 
 
+def featured(labels):
+    """The runs the figures show: the native runs of the project's own models (no reference code offers
+    them), every reference code's run, and the native replica of the first of these (the others agree
+    with their codes to round-off); the energy stacks: the own models, that code run and its replica."""
+    own = [f"native:{m.name}" for m in registry.models() if m.native_only]
+    codes = [label for label in labels if not label.startswith("native:")]
+    replica = [f"native:{codes[0].split(':', 1)[1]}"] if codes else []
+    shown = [label for label in labels if label in own + codes + replica]
+    stacks = [label for label in own + codes[:1] + replica if label in labels]
+    return shown, stacks
+
+
 def case_figures(result, fig_dir):
     runs = {k: v for k, v in result.runs.items() if not isinstance(v, str)}
-    shown = [r for k, r in runs.items() if not k.startswith("native:") or k in
-             ("native:proposed", "native:incremental_rescale", "native:liggghts_history")]
+    shown, stacks = featured(list(runs))
     mu = float(result.resolved["friction"])
-    figs = [plots.trajectories(shown, fig_dir / "trajectories.png")]
-    for label in ("native:proposed", "liggghts:liggghts_history", "native:liggghts_history"):
-        if label in runs:
-            figs.append(plots.energy_stack(runs[label], fig_dir / f"energy_{label.replace(':', '_')}.png"))
+    figs = [plots.trajectories([runs[label] for label in shown], fig_dir / "trajectories.png")]
+    for label in stacks:
+        figs.append(plots.energy_stack(runs[label], fig_dir / f"energy_{label.replace(':', '_')}.png"))
     figs.append(plots.residuals(list(runs.values()), fig_dir / "residual.png"))
     limits = {label: friction_limit_of(label, mu) for label in runs}
-    figs.append(plots.friction_limit(shown, fig_dir / "friction_limit.png", limits))
+    figs.append(plots.friction_limit([runs[label] for label in shown], fig_dir / "friction_limit.png", limits))
     return figs
 
 

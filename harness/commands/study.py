@@ -22,11 +22,11 @@ from typing import Optional
 
 import pandas as pd
 
+from harness.core import models as registry
 from harness.core.errors import HarnessError
 from harness.core.runs import load_run
-from harness.execution.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
+from harness.execution.execute import RunSpec, execute
 
-CODES = ("native", "liggghts", "lammps")
 #: tries of a run whose runner cannot be started (e.g. while it is being rebuilt), 3 s apart
 START_TRIES = 5
 
@@ -36,7 +36,7 @@ def add_parser(sub, name, help_text, doc, out_default):
     p = sub.add_parser(name, help=help_text, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated (default: all three)")
     p.add_argument("--models", default=None,
-                   help="comma-separated tangential models (default: every native model but none)")
+                   help="comma-separated tangential models (default: every model with a tangential force)")
     p.add_argument("--out", type=Path, help=f"output directory (default {out_default})")
     return p
 
@@ -48,19 +48,6 @@ def split(text, valid, what):
         if s not in valid:
             raise HarnessError(f"unknown {what} '{s}' (valid: {', '.join(valid)})")
     return items
-
-
-def offered(code, model, normal):
-    """None when `code` runs `model` with this normal law, else the reason it is skipped (reference/README.md)."""
-    if code == "native":
-        return None if model in NATIVE_MODELS else f"the native runner has no model {model}"
-    if model not in CODE_MODELS.get(code, []):
-        return f"{code} does not offer {model}"
-    if code == "lammps" and model == "lammps_linear_history" and normal != "hooke":
-        return "LAMMPS linear_history needs normal: hooke"
-    if code == "lammps" and model.startswith("lammps_mindlin") and normal != "hertz":
-        return f"LAMMPS {model} needs normal: hertz"
-    return None
 
 
 def time_sets(case, dt, steps):
@@ -82,9 +69,9 @@ class Study:
 
     @classmethod
     def from_args(cls, args, default_out, keep=None):
-        codes = split(args.codes, CODES, "code")
-        models = split(args.models, NATIVE_MODELS, "model") if args.models else \
-            [m for m in NATIVE_MODELS if m != "none"]
+        codes = split(args.codes, registry.CODES, "code")
+        models = split(args.models, registry.names(), "model") if args.models else \
+            [m.name for m in registry.models() if m.tangential_force]
         out = args.out or default_out
         out.mkdir(parents=True, exist_ok=True)
         return cls(codes, models, out, keep)
@@ -103,7 +90,7 @@ class Study:
         out = []
         for code in self.codes:
             for model in self.models:
-                why = offered(code, model, normal)
+                why = registry.offer_problem(code, model, normal)
                 if why:
                     if code != "native" and note:
                         self.notes.append(f"skipped {code}:{model}: {why}")

@@ -1,37 +1,28 @@
 """Which runs a case gets, and running them.
 
 A plan is a list of RunSpec: the native models asked for, and each reference
-code with the models it has for the case's normal law (LIGGGHTS:
-liggghts_history; LAMMPS: lammps_linear_history with hooke, the lammps_mindlin
-family with hertz; reference/README.md). A run that fails is kept as its error
-message, so the other codes' results survive.
+code with the models it offers for the case's normal law (the model registry,
+harness/core/models.py). A run that fails is kept as its error message, so the
+other codes' results survive.
 """
 import sys
 from pathlib import Path
 
+from harness.core import models as registry
 from harness.core.errors import HarnessError
 from harness.core.runs import load_run
-from harness.execution.execute import CODE_MODELS, NATIVE_MODELS, RunSpec, execute
-
-LAMMPS_BY_NORMAL = {"hooke": ["lammps_linear_history"],
-                    "hertz": ["lammps_mindlin", "lammps_mindlin_rescale", "lammps_mindlin_force",
-                              "lammps_mindlin_rescale_force"]}
+from harness.execution.execute import RunSpec, execute
 
 
-def code_models(code, normal):
-    if code == "lammps":
-        return LAMMPS_BY_NORMAL[normal]
-    return CODE_MODELS[code]
-
-
-def plan(normal, codes=("native", "liggghts", "lammps"), models=None):
-    """The runs of a case whose normal law is `normal` (hooke | hertz)."""
+def plan(normal, codes=registry.CODES, models=None):
+    """The runs of a case whose normal law is `normal` (hooke | hertz): the native runs of `models`
+    (default: every model), each reference code's of the models it offers with `normal` (of `models`)."""
     specs = []
     for code in codes:
         if code == "native":
-            specs += [RunSpec("native", m) for m in (models or NATIVE_MODELS)]
+            specs += [RunSpec("native", m) for m in (models or registry.names())]
         else:
-            specs += [RunSpec(code, m) for m in code_models(code, normal) if models is None or m in models]
+            specs += [RunSpec(code, m) for m in registry.offered(code, normal) if models is None or m in models]
     return specs
 
 

@@ -5,16 +5,6 @@ from pathlib import Path
 from harness.core import demv
 from reference import run_reference
 
-#: tangential models each reference code has
-CODE_MODELS = {
-    "liggghts": ["liggghts_history"],
-    "lammps": ["lammps_linear_history", "lammps_mindlin", "lammps_mindlin_rescale", "lammps_mindlin_force",
-               "lammps_mindlin_rescale_force"],
-}
-NATIVE_MODELS = ["proposed", "liggghts_history", "incremental_rescale", "lammps_linear_history", "lammps_mindlin",
-                 "lammps_mindlin_rescale", "lammps_mindlin_force", "lammps_mindlin_rescale_force", "none"]
-
-
 @dataclass(frozen=True)
 class RunSpec:
     code: str

@@ -5,19 +5,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from harness.core import models as registry  # noqa: E402
 from harness.core.runs import ENERGY_TERMS  # noqa: E402
 
 FIGSIZE = (7.0, 4.2)
 DPI = 110
-#: one colour per tangential model; a reference code's run is dashed in its replica's colour
+#: one colour per tangential model (in the registry's order); a reference code's run is dashed in its replica's colour
 COLOURS = plt.get_cmap("tab10").colors
-MODEL_ORDER = ["proposed", "liggghts_history", "incremental_rescale", "lammps_linear_history", "lammps_mindlin",
-               "lammps_mindlin_rescale", "lammps_mindlin_force", "lammps_mindlin_rescale_force", "none"]
 
 
 def style(_k, label):
     code, _, model = label.partition(":")
-    k = MODEL_ORDER.index(model) if model in MODEL_ORDER else len(MODEL_ORDER)
+    order = registry.names()
+    k = order.index(model) if model in order else len(order)
     return {"color": COLOURS[k % 10], "ls": "-" if code == "native" else (0, (4, 3)),
             "lw": 1.0 if code == "native" else 1.6}
 

@@ -5,6 +5,7 @@ from harness.analysis import analytical
 from harness.analysis.comparator import relative_error
 from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
+from harness.core import models as registry
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02}
 #: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
@@ -128,7 +129,7 @@ def evaluate(oracles, resolved, runs, analytical_runs):
             run = runs.get(label)
             if run is None or isinstance(run, str):
                 continue
-            if name == "rigid_body_sliding" and label.endswith(":none"):
+            if name == "rigid_body_sliding" and not registry.model(label.split(":", 1)[1]).tangential_force:
                 continue  # no tangential force: nothing slides against friction
             checks += analytical_checks(name, tol, resolved, label, run)
     checks += energy_checks(oracles, runs)

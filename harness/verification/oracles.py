@@ -22,9 +22,9 @@ from pathlib import Path
 import yaml
 
 from harness.core.errors import HarnessError
+from harness.core.models import REFERENCE_CODES
 
 ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding")
-REFERENCE_CODES = ("liggghts", "lammps")
 DEFAULT_REPLICA_TOLERANCE = 1e-9
 ORACLE_KEYS = ("analytical", "analytical_tolerance", "energy_closure", "cross_code", "known_deviations")
 DEVIATION_KEYS = ("oracle", "run", "quantity", "reason")
