@@ -123,10 +123,6 @@ class Prediction:
     binding_integrator: str
     contacts: List[dict] = field(default_factory=list)
 
-    def over_tc(self, name):
-        v = getattr(self, name)
-        return None if v is None else v / self.t_c
-
     def as_dict(self):
         d = asdict(self)
         d.pop("contacts")
@@ -285,14 +281,6 @@ def predict(case, until=None) -> Prediction:
         zeta_tangential=worst_t["zeta_tangential"] if worst_t else None,
         predicted=predicted, binding=binding, predicted_integrator=integ, binding_integrator=binding_i,
         contacts=rows)
-
-
-def predict_case(case_path, overrides=(), until=None):
-    """(ResolvedCase, Prediction) of a case file after overrides (through `demv resolve`)."""
-    from harness.core.resolved_case import resolve
-
-    case = resolve(case_path, list(overrides))
-    return case, predict(case, until)
 
 
 def describe(p: Prediction) -> str:

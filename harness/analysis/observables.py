@@ -7,8 +7,7 @@ v_c = (v_i - v_j) - (R_i w_i + R_j w_j) x n:
   tangential restitution  e_t = -|v_ct'| / |v_ct| with the sign of v_ct' . v_ct
   rebound angle           atan2(|v_t'|, v_n') of the relative centre velocity (deg)
   spin                    final angular velocities
-Also the contact duration, maximum overlap and force (summary.json), and the
-final velocities of every particle.
+Also the contact duration, maximum overlap and force (summary.json).
 """
 import math
 
@@ -94,14 +93,3 @@ def impact_observables(run: Run):
         out["spin_j"] = float(np.linalg.norm(wj1))
     return out
 
-
-def final_state(run: Run):
-    """Final velocity and angular velocity components of every particle."""
-    out = {}
-    t = run.trajectory
-    last = t[t.step == t.step.max()]
-    for _, r in last.iterrows():
-        pid = int(r.id)
-        for c in ("vx", "vy", "vz", "wx", "wy", "wz"):
-            out[f"p{pid}.{c}"] = float(r[c])
-    return out

@@ -58,7 +58,6 @@ Stable = accurate or inaccurate. The largest stable dt/t_c of a ladder is the
 largest rung below which every rung is stable (the first unstable rung is
 reported with it).
 """
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -69,7 +68,6 @@ import pandas as pd
 from harness.analysis.comparator import relative_error
 from harness.analysis.work_precision import measure
 
-CLASSES = ["accurate", "inaccurate", "energy_growth", "non_finite", "crash"]
 STABLE = ("accurate", "inaccurate")
 CLASS_COLORS = {"accurate": "#2ca02c", "inaccurate": "#ffbf00", "energy_growth": "#d62728",
                 "non_finite": "#9467bd", "crash": "#000000", "not_run": "#d0d0d0"}
@@ -416,10 +414,6 @@ def load_families(path):
     doc = yaml.safe_load(Path(path).read_text()) or {}
     return {"defaults": doc.get("defaults") or {}, "families": doc.get("families") or {},
             "cases": doc.get("cases") or {}}
-
-
-def write_json(path, obj):
-    Path(path).write_text(json.dumps(obj, indent=1, default=float))
 
 
 def summary_markdown(stability_dir):

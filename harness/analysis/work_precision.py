@@ -218,17 +218,6 @@ def orders(sweep, reference_uncertainty):
     return pd.DataFrame(rows)
 
 
-def refit(sweep_dir):
-    """Recomputes DIR/orders.csv from DIR/sweep.csv and DIR/meta.json (e.g. after a change of the fit
-    rules); returns the table."""
-    d = Path(sweep_dir)
-    sweep = pd.read_csv(d / "sweep.csv")
-    meta = json.loads((d / "meta.json").read_text())
-    o = orders(sweep, meta.get("reference_uncertainty") or {})
-    o.to_csv(d / "orders.csv", index=False, float_format="%.6g")
-    return o
-
-
 # ----------------------------------------------------------------------------- figures
 
 CODE_STYLE = {"native": ("o", "-"), "liggghts": ("s", "--"), "lammps": ("^", ":")}
