@@ -1,4 +1,16 @@
-"""Running a reference binary on an input script in a directory, serially (no MPI launcher)."""
+"""Running a reference binary on an input script in a directory, serially (no MPI launcher).
+
+With DEMV_REFERENCE_CACHE=DIR (set for the tests by CMakeLists.txt) a run is
+kept in DIR under the hash of the code, the binary (path, size, mtime) and the
+input script, and the same run asked for again (another test of the same case)
+is read from there instead of run twice. Only the code's own files are cached:
+the conversion (`demv replay`) is redone every time, so a change of the native
+ledger reaches every reference run. Commands that measure run time (sweeps,
+benchmarks) leave the variable unset and run the code every time.
+"""
+import fcntl
+import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -86,3 +98,44 @@ def run_code(code: str, script: str, directory: Path) -> CodeRun:
                            f"last lines of its log:\n{log_tail(directory)}"
                            + (f"\n  stderr: {extra[-2000:]}" if extra else ""))
     return CodeRun(binary, directory, seconds, read_version(directory, code))
+
+
+CACHE_ENV = "DEMV_REFERENCE_CACHE"
+CACHE_META = "demv-cache.json"
+
+
+def _cache_key(code: str, binary: str, script: str) -> str:
+    st = os.stat(binary)
+    h = hashlib.sha256()
+    for part in (code, os.path.realpath(binary), str(st.st_size), str(st.st_mtime_ns), script):
+        h.update(part.encode())
+        h.update(b"\0")
+    return h.hexdigest()[:32]
+
+
+def run_code_cached(code: str, script: str, directory: Path) -> CodeRun:
+    """run_code, or its earlier result from the cache named by DEMV_REFERENCE_CACHE (copied into
+    `directory`). Concurrent callers of one run wait for the first (a lock per run)."""
+    root = os.environ.get(CACHE_ENV)
+    if not root:
+        return run_code(code, script, directory)
+    binary = find_binary(code)
+    root = Path(root)
+    root.mkdir(parents=True, exist_ok=True)
+    key = _cache_key(code, binary, script)
+    entry = root / key
+    with open(root / f"{key}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (entry / CACHE_META).exists():
+            run = run_code(code, script, directory)
+            tmp = root / f".{key}.partial"
+            shutil.rmtree(tmp, ignore_errors=True)
+            shutil.copytree(directory, tmp)
+            (tmp / CACHE_META).write_text(json.dumps({"binary": run.binary, "wall_seconds": run.wall_seconds,
+                                                      "version": run.version}))
+            os.replace(tmp, entry)
+            return run
+    meta = json.loads((entry / CACHE_META).read_text())
+    shutil.copytree(entry, directory, dirs_exist_ok=True)
+    (Path(directory) / CACHE_META).unlink()
+    return CodeRun(meta["binary"], Path(directory), meta["wall_seconds"], meta["version"])

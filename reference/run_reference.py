@@ -136,7 +136,7 @@ def run(case_path, code, overrides, out_dir, quiet=False):
     work = Path(tempfile.mkdtemp(prefix=f"demv-{code}-{case.name}-"))
     keep = bool(os.environ.get("DEMV_KEEP_REFERENCE_RUN"))
     try:
-        code_run = code_runner.run_code(code, script, work)
+        code_run = code_runner.run_code_cached(code, script, work)
         try:
             data = load_liggghts(case, work) if code == "liggghts" else load_lammps(case, mapping, work)
         except DumpError as e:
