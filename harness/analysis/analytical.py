@@ -9,6 +9,10 @@ Linear spring-dashpot:
 Rigid-body oblique impact on a plane in gross sliding:
     v_t' = v_t - mu (1 + e) v_n,  w' = w + 5/2 mu (1 + e) v_n / R
     sliding throughout when tan(theta) > 7/2 mu (1 + e) (theta from the normal)
+Stick throughout, linear law, e = 1 (MODEL.md §7.2), from the case's raw parameters:
+    m = 4/3 pi R^3 rho,  I = 2/5 m R^2,  1/m* = 1/m_i + 1/m_j,  1/m_t = 1/m* + R_i^2/I_i + R_j^2/I_j
+    omega_n = sqrt(k_n / m*),  t_c = pi / omega_n,  omega_t = sqrt(kappa k_n / m_t)
+    beta_t = -cos(omega_t t_c)   (a wall: m_j, I_j infinite)
 Time-step limits:
     Rayleigh dt_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))
 """
@@ -66,6 +70,61 @@ def rigid_sliding(vn, vt, mu, e, radius):
     dv = mu * (1.0 + e) * vn
     return {"tangential_velocity_after": vt - dv, "spin": 2.5 * dv / radius,
             "sliding_throughout": vt / vn > 3.5 * mu * (1.0 + e)}
+
+
+def _sphere(case, particle):
+    """Mass and moment of inertia of a solid sphere, from its radius and its material's density."""
+    rho = float(case["materials"][particle["material"]]["density"])
+    r = float(particle["radius"])
+    m = 4.0 / 3.0 * math.pi * r ** 3 * rho
+    return r, m, 0.4 * m * r * r
+
+
+def stick_oscillator(case, i_id, j_id=None):
+    """The contact-point oscillator of §7.2 for particles i_id, j_id (ids) or particle i_id on a wall
+    (j_id None), from the raw case file `case` (materials, radii, contact.kn, contact.kt_over_kn) only."""
+    by_id = {int(p["id"]): p for p in case["particles"]}
+    kn = float(case["contact"]["kn"])
+    kappa = case["contact"].get("kt_over_kn")
+    kappa = 1.0 if kappa is None else float(kappa)
+    ri, mi, ii = _sphere(case, by_id[int(i_id)])
+    inv_m = 1.0 / mi                      # 1/m*
+    inv_mt = 1.0 / mi + ri * ri / ii      # 1/m_t with arms R
+    arm_rate = ri / ii                    # -d(1/m_t)/d(delta) with arms R - delta/2: sum of c/I
+    if j_id is not None:
+        rj, mj, ij = _sphere(case, by_id[int(j_id)])
+        inv_m += 1.0 / mj
+        inv_mt += 1.0 / mj + rj * rj / ij
+        arm_rate += rj / ij
+    omega_n = math.sqrt(kn * inv_m)
+    omega_t = math.sqrt(kappa * kn * inv_mt)
+    t_c = math.pi / omega_n
+    p = omega_t / omega_n
+    return {"m_eff": 1.0 / inv_m, "m_t": 1.0 / inv_mt, "omega_n": omega_n, "omega_t": omega_t,
+            "contact_duration": t_c, "p": p, "kappa": kappa, "arm_rate": arm_rate / inv_mt,
+            "tangential_restitution": -math.cos(omega_t * t_c)}
+
+
+def stick_error_budget(osc, vn0, vt0, mu, dt, centre_distance=None):
+    """The neglected terms of §7.2, as bounds on |beta_t measured - beta_t| (absolute):
+    arms R - delta/2 (phase pi p lower by p eps delta_max, eps = sum(c/I) m_t), velocity Verlet's dispersion
+    (phase pi p (p^2 - 1)(omega_n dt)^2 / 24), a phase error d moving beta_t = -cos(pi p) by at most
+    |sin(pi p)| d + d^2 / 2; the final slip of a non-integer p, kappa tan(theta_c) sin^2(pi p) / (2 mu);
+    binary: the normal turning by about 2 v_t0 t_c / (R_i + R_j), which mixes v_n into the first-touch frame
+    (times v_n0 / v_t0). vn0 > 0, vt0 > 0 the approach speeds of the contact point."""
+    p = osc["p"]
+    delta_max = vn0 / osc["omega_n"]
+    arm_phase = p * osc["arm_rate"] * delta_max
+    dt_phase = math.pi * p * abs(p * p - 1.0) * (osc["omega_n"] * dt) ** 2 / 24.0
+    s = abs(math.sin(math.pi * p))
+    terms = {"arms": s * arm_phase + arm_phase ** 2 / 2.0,
+             "integrator": s * dt_phase + dt_phase ** 2 / 2.0,
+             "final_slip": osc["kappa"] * (vt0 / vn0) * s * s / (2.0 * mu) if mu > 0 else float("inf"),
+             "normal_rotation": 0.0}
+    if centre_distance is not None:
+        terms["normal_rotation"] = (2.0 * vt0 * osc["contact_duration"] / centre_distance) * (vn0 / vt0)
+    terms["total"] = sum(terms.values())
+    return terms
 
 
 def rayleigh_time_step(radius, density, youngs, poisson):

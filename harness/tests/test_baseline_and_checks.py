@@ -57,3 +57,26 @@ class KnownDeviation(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class StickOscillator(unittest.TestCase):
+    """MODEL.md §7.2 from raw case parameters: p = sqrt(7 kappa / 2) for solid spheres, binary or on a wall."""
+
+    @staticmethod
+    def case(kappa, r2=1e-3, rho2=2500.0):
+        return {"materials": {"a": {"density": 2500.0}, "b": {"density": rho2}},
+                "contact": {"kn": 1e5, "kt_over_kn": kappa},
+                "particles": [{"id": 1, "material": "a", "radius": 1e-3}, {"id": 2, "material": "b", "radius": r2}]}
+
+    def test_values_of_model_md(self):
+        from harness.analysis.analytical import stick_oscillator
+        for kappa, beta in ((0.2, 0.871), (0.5, 0.528), (1.0, -0.919), (2.0, 0.442)):
+            o = stick_oscillator(self.case(kappa), 1, 2)
+            self.assertAlmostEqual(o["p"], (3.5 * kappa) ** 0.5, places=12)
+            self.assertAlmostEqual(o["tangential_restitution"], beta, places=3)
+
+    def test_unequal_spheres_and_wall_keep_p(self):
+        from harness.analysis.analytical import stick_oscillator
+        for o in (stick_oscillator(self.case(1.0, r2=5e-4, rho2=7800.0), 1, 2), stick_oscillator(self.case(1.0), 1)):
+            self.assertAlmostEqual(o["p"], 3.5 ** 0.5, places=12)
+            self.assertAlmostEqual(o["m_t"], 2.0 / 7.0 * o["m_eff"], delta=1e-12 * o["m_eff"])

@@ -7,7 +7,8 @@ from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
 from harness.core import models as registry
 
-DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02}
+DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02,
+                     "stick_tangential_restitution": None}  # None: the error budget of MODEL.md §7.2
 #: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
 RESTITUTION_TOLERANCE = 1e-3
 
@@ -87,7 +88,31 @@ def analytical_checks(name, tol, resolved, label, run):
                            o["tangential_velocity_before"] - o["tangential_velocity_after"],
                            o["tangential_velocity_before"] - ref["tangential_velocity_after"], tol))
         checks.append(_rel(name, label, "spin", o["spin_i"], ref["spin"], tol))
+    elif name == "stick_tangential_restitution":
+        checks += _stick_checks(name, resolved, label, run, o)
     return checks
+
+
+def _stick_checks(name, resolved, label, run, o):
+    """MODEL.md §7.2: beta_t = -cos(omega_t t_c) from the raw case (analytical.stick_oscillator), against the
+    contact point's measured tangential restitution in the frame of the normal at first touch (no initial
+    spin: the centre's tangential speed is the contact point's); absolute tolerance: the sum of the neglected
+    terms (analytical.stick_error_budget), not analytical_tolerance."""
+    case = resolved["case"]
+    ep = run.summary["contacts"][0]
+    i, j = int(ep["i"]), int(ep["j"])
+    osc = analytical.stick_oscillator(case, i, None if j < 0 else j)
+    if "tangential_restitution" not in o:
+        return [Check(name, label, "tangential_restitution", float("nan"), osc["tangential_restitution"], 0.0,
+                      False)]
+    radii = {int(p["id"]): float(p["radius"]) for p in case["particles"]}
+    budget = analytical.stick_error_budget(osc, -o["normal_velocity_before"], o["tangential_velocity_before"],
+                                           float(case["contact"]["friction"]), float(case["time"]["dt"]),
+                                           None if j < 0 else radii[i] + radii[j])
+    tolerance = budget["total"]
+    value, expected = o["tangential_restitution"], osc["tangential_restitution"]
+    return [Check(name, label, "tangential_restitution", value, expected, tolerance,
+                  abs(value - expected) <= tolerance)]
 
 
 def energy_checks(oracles, runs):
@@ -129,8 +154,12 @@ def evaluate(oracles, resolved, runs, analytical_runs):
             run = runs.get(label)
             if run is None or isinstance(run, str):
                 continue
-            if name == "rigid_body_sliding" and not registry.model(label.split(":", 1)[1]).tangential_force:
-                continue  # no tangential force: nothing slides against friction
+            model = label.split(":", 1)[1]
+            if oracles.analytical_models is not None and model not in oracles.analytical_models:
+                continue
+            if name in ("rigid_body_sliding", "stick_tangential_restitution") and \
+                    not registry.model(model).tangential_force:
+                continue  # no tangential force: nothing slides against friction, nothing sticks
             checks += analytical_checks(name, tol, resolved, label, run)
     checks += energy_checks(oracles, runs)
     checks += replica_checks(oracles, runs)

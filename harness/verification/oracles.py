@@ -1,8 +1,10 @@
 """What a case is checked against: its `oracles` section (cases/README.md).
 
     oracles:
-      analytical: [hertz_normal_impact | linear_normal_impact | rigid_body_sliding, ...]
+      analytical: [hertz_normal_impact | linear_normal_impact | rigid_body_sliding
+                   | stick_tangential_restitution, ...]
       analytical_tolerance: 0.005          # relative, default per oracle
+      analytical_models: [proposed, ...]   # the models the analytical oracles apply to (default: every one)
       energy_closure: {models: [proposed], max_residual: 1.0e-4}
       cross_code:
         tolerance: 1.0e-9                  # replica vs reference code: x, v, w, energy, forces
@@ -24,9 +26,9 @@ import yaml
 from harness.core.errors import HarnessError
 from harness.core.models import REFERENCE_CODES
 
-ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding")
+ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding", "stick_tangential_restitution")
 DEFAULT_REPLICA_TOLERANCE = 1e-9
-ORACLE_KEYS = ("analytical", "analytical_tolerance", "energy_closure", "cross_code", "known_deviations")
+ORACLE_KEYS = ("analytical", "analytical_tolerance", "analytical_models", "energy_closure", "cross_code", "known_deviations")
 DEVIATION_KEYS = ("oracle", "run", "quantity", "reason")
 
 
@@ -44,6 +46,7 @@ class Replica:
 class Oracles:
     analytical: list = field(default_factory=list)
     analytical_tolerance: float = None
+    analytical_models: list = None  # None: every run's model
     energy_models: list = field(default_factory=list)
     max_residual: float = None
     replicas: list = field(default_factory=list)
@@ -80,6 +83,10 @@ def load_oracles(path) -> Oracles:
         o.analytical.append(name)
     if raw.get("analytical_tolerance") is not None:
         o.analytical_tolerance = float(raw["analytical_tolerance"])
+    if raw.get("analytical_models") is not None:
+        if not isinstance(raw["analytical_models"], list) or not raw["analytical_models"]:
+            _fail(path, "analytical_models", "must be a non-empty list of model names")
+        o.analytical_models = [str(m) for m in raw["analytical_models"]]
     ec = raw.get("energy_closure")
     if ec:
         _check_keys(path, "energy_closure", ec, ("models", "max_residual"))
