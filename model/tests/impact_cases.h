@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "oracle_formulas.h"
 #include "test_support.h"
 
 namespace demv::testing {
@@ -64,9 +65,9 @@ struct ObliqueLinear {
   double touch_phase = 0.75;
   std::string tangential = "proposed";
 
-  double m_eff() const { return 0.5 * sphere_mass(radius, kGlass.density); }
+  double m_eff() const { return 0.5 * oracle::sphere_mass(radius, kGlass.density); }
   double contact_time() const {
-    const double gamma = -2.0 * restitution_to_beta(restitution) * std::sqrt(m_eff() * kn);
+    const double gamma = -2.0 * oracle::damping_ratio(restitution) * std::sqrt(m_eff() * kn);
     return std::numbers::pi / std::sqrt(kn / m_eff() - std::pow(gamma / (2.0 * m_eff()), 2));
   }
 

@@ -91,7 +91,7 @@ TEST(GravityDrop, LedgerClosesWithGravityAndAWall) {
   std::vector<double> residual;
   for (const int n : {100, 200, 400}) {
     const double kn = 1.0e4, r = 1.0e-3;
-    const double m = sphere_mass(r, kGlass.density);
+    const double m = oracle::sphere_mass(r, kGlass.density);
     const double t_c = std::numbers::pi * std::sqrt(m / kn);
     const double dt = t_c / n;
     const std::string yaml = "name: drop\ntime: {dt: " + num(dt) + ", duration: 4.0e-2}\ngravity: [0, 0, -9.81]\n" +

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "impact_cases.h"
+#include "oracle_formulas.h"
 
 namespace demv::testing {
 namespace {
@@ -29,10 +30,11 @@ TEST_P(HertzImpact, MatchesTheAnalyticalSolution) {
   const double v0 = 1.0;
   const Material ma{setup.a.youngs_modulus, setup.a.poisson_ratio, setup.a.density};
   const Material mb{setup.b.youngs_modulus, setup.b.poisson_ratio, setup.b.density};
-  const double e_eff = effective_youngs_modulus(ma, mb);
-  const double m1 = sphere_mass(setup.ra, ma.density);
-  const double r_eff = setup.wall ? setup.ra : effective_radius(setup.ra, setup.rb);
-  const double m_eff = setup.wall ? m1 : effective_mass(m1, sphere_mass(setup.rb, mb.density));
+  // the wall is a sphere of infinite radius and mass with its own material (MODEL.md §1)
+  const double e_eff = oracle::contact_modulus(ma.youngs_modulus, ma.poisson_ratio, mb.youngs_modulus, mb.poisson_ratio);
+  const double m1 = oracle::sphere_mass(setup.ra, ma.density);
+  const double r_eff = setup.wall ? setup.ra : oracle::reduced(setup.ra, setup.rb);
+  const double m_eff = setup.wall ? m1 : oracle::reduced(m1, oracle::sphere_mass(setup.rb, mb.density));
   const double delta_max = std::pow(15.0 * m_eff * v0 * v0 / (16.0 * e_eff * std::sqrt(r_eff)), 0.4);
   const double f_max = 4.0 / 3.0 * e_eff * std::sqrt(r_eff) * std::pow(delta_max, 1.5);
   const double t_c = kHertzContactTimeFactor * std::pow(m_eff * m_eff / (r_eff * e_eff * e_eff * v0), 0.2);

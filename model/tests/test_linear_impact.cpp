@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "impact_cases.h"
+#include "oracle_formulas.h"
 
 namespace demv::testing {
 namespace {
@@ -17,9 +18,9 @@ class LinearImpact : public ::testing::TestWithParam<std::tuple<double, bool>> {
 TEST_P(LinearImpact, RestitutionAndContactTime) {
   const auto [e, wall] = GetParam();
   const double kn = 1.0e5, v0 = 1.0, r = 1.0e-3;
-  const double m = sphere_mass(r, kGlass.density);
+  const double m = oracle::sphere_mass(r, kGlass.density);
   const double m_eff = wall ? m : 0.5 * m;
-  const double gamma = -2.0 * restitution_to_beta(e) * std::sqrt(m_eff * kn);
+  const double gamma = -2.0 * oracle::damping_ratio(e) * std::sqrt(m_eff * kn);
   const double t_c = std::numbers::pi / std::sqrt(kn / m_eff - std::pow(gamma / (2.0 * m_eff), 2));
   const double dt = t_c / 100.0;
   const std::string contact = "normal: hooke, kn: " + num(kn) + ", tangential: none, restitution: " + num(e) +
@@ -49,8 +50,8 @@ INSTANTIATE_TEST_SUITE_P(Restitutions, LinearImpact,
 TEST(LinearImpactStrongDamping, RestitutionErrorFallsWithDt) {
   for (const double e : {0.3, 0.7}) {
     const double kn = 1.0e5, v0 = 1.0, r = 1.0e-3;
-    const double m_eff = 0.5 * sphere_mass(r, kGlass.density);
-    const double gamma = -2.0 * restitution_to_beta(e) * std::sqrt(m_eff * kn);
+    const double m_eff = 0.5 * oracle::sphere_mass(r, kGlass.density);
+    const double gamma = -2.0 * oracle::damping_ratio(e) * std::sqrt(m_eff * kn);
     const double t_c = std::numbers::pi / std::sqrt(kn / m_eff - std::pow(gamma / (2.0 * m_eff), 2));
     std::vector<double> err;
     for (const int n : {100, 200, 400, 800}) {
