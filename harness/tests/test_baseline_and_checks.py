@@ -80,3 +80,37 @@ class StickOscillator(unittest.TestCase):
         for o in (stick_oscillator(self.case(1.0, r2=5e-4, rho2=7800.0), 1, 2), stick_oscillator(self.case(1.0), 1)):
             self.assertAlmostEqual(o["p"], 3.5 ** 0.5, places=12)
             self.assertAlmostEqual(o["m_t"], 2.0 / 7.0 * o["m_eff"], delta=1e-12 * o["m_eff"])
+
+
+class SecondLaw(unittest.TestCase):
+    """MODEL.md §7.4: a dissipation column that decreases beyond round-off fails; one that grows passes."""
+
+    @staticmethod
+    def run_with(diss_normal):
+        import pandas as pd
+        from harness.core.runs import CONTACT_COLUMNS, ENERGY_COLUMNS, TRAJECTORY_COLUMNS, Run
+        n = len(diss_normal)
+        energy = pd.DataFrame({c: [0.0] * n for c in ENERGY_COLUMNS})
+        energy["step"] = list(range(n))
+        energy["diss_normal"] = diss_normal
+        return Run(path=None, summary={"dt": 1e-7, "energy": {"E0": 1.0}, "case": {"output": {"every": 1}}},
+                   trajectory=pd.DataFrame(columns=TRAJECTORY_COLUMNS), energy=energy,
+                   contacts=pd.DataFrame(columns=CONTACT_COLUMNS), label="native:none")
+
+    def checks(self, diss_normal):
+        from harness.verification.checks import second_law_checks
+        resolved = {"case": {"contact": {"normal": "hooke", "kn": 1e5}, "particles": []}}
+        out = second_law_checks(resolved, {"native:none": self.run_with(diss_normal)})
+        self.assertEqual(len(out), 3)
+        return {c.quantity: c for c in out}
+
+    def test_growth_passes(self):
+        self.assertTrue(all(c.passed for c in self.checks([0.0, 0.1, 0.1, 0.3]).values()))
+
+    def test_a_decrease_beyond_round_off_fails(self):
+        c = self.checks([0.0, 0.1, 0.1 - 1e-9, 0.3])["diss_normal_max_decrease_over_E0"]
+        self.assertFalse(c.passed)
+        self.assertAlmostEqual(c.value, 1e-9, delta=1e-15)
+
+    def test_round_off_passes(self):
+        self.assertTrue(self.checks([0.0, 0.1, 0.1 - 1e-17, 0.3])["diss_normal_max_decrease_over_E0"].passed)

@@ -1,5 +1,8 @@
 """Evaluating a case's oracles (harness/verification/oracles.py) on its runs."""
+import math
 from dataclasses import dataclass
+
+import numpy as np
 
 from harness.analysis import analytical
 from harness.analysis.comparator import relative_error
@@ -130,6 +133,108 @@ def energy_checks(oracles, runs):
     return out
 
 
+#: the dissipation columns of energy.csv (MODEL.md §7.4: none decreases from one step to the next)
+DISSIPATION_TERMS = ("diss_normal", "diss_tangential", "diss_friction")
+#: round-off bound on a step's decrease, relative to |E0|: each column is a running sum of O(E0) terms in
+#: doubles (unit round-off 1.1e-16), printed with 17 digits; 1e-12 leaves 1e4 ulp for the sum's growth
+SECOND_LAW_TOLERANCE = 1e-12
+
+
+#: MODEL.md §7.4: with the total-force check the friction increment has no sign
+TOTAL_CHECK_REASON = ("coulomb_check total (MODEL.md §7.4): the reset spring F_lim T_hat - F_v is not the return of "
+                      "the elastic trial, so the friction increment has no sign; a decrease is energy the check creates")
+
+
+def _tangential_stiffness(case, i, j, overlap):
+    """k_t of a contact from the raw case: hooke kappa k_n; hertz kappa 8 G* sqrt(R* delta)."""
+    c = case["contact"]
+    kappa = 1.0 if c.get("kt_over_kn") is None else float(c["kt_over_kn"])
+    if c["normal"] == "hooke":
+        return kappa * float(c["kn"])
+    parts = {int(p["id"]): p for p in case["particles"]}
+    pi = parts[i]
+    mats = [case["materials"][pi["material"]],
+            case["materials"][case["walls"][-j - 1]["material"] if j < 0 else parts[j]["material"]]]
+    inv_g = sum(2.0 * (2.0 - m["poisson_ratio"]) * (1.0 + m["poisson_ratio"]) / m["youngs_modulus"] for m in mats)
+    ri = float(pi["radius"])
+    r_eff = ri if j < 0 else ri * float(parts[j]["radius"]) / (ri + float(parts[j]["radius"]))
+    return kappa * 8.0 / inv_g * math.sqrt(r_eff * max(overlap, 0.0))
+
+
+def _slip_turn_bound(case, run):
+    """Per energy row, MODEL.md §7.4's bound on a step's friction decrease of the elastic-check models,
+    sum over the contacts active at the step of k_t |v_t dt|^2 / 2 (v_t the contact point's tangential
+    velocity with arms R, the larger at the step's two ends)."""
+    steps = run.energy.step.to_numpy()
+    bound = np.zeros(len(steps))
+    if run.contacts.empty:
+        return bound
+    traj = {pid: run.particle(pid).set_index("step") for pid in run.particle_ids}
+    radius = {int(p["id"]): float(p["radius"]) for p in case["particles"]}
+    row = {int(s): k for k, s in enumerate(steps)}
+    dt = run.dt
+    for c in run.contacts.itertuples():
+        i, j, s = int(c.i), int(c.j), int(c.step)
+        vt = 0.0
+        for step in (s - 1, s):
+            if step not in traj[i].index:
+                continue
+            a = traj[i].loc[step]
+            xi, vi, wi = (np.array([a.x, a.y, a.z]), np.array([a.vx, a.vy, a.vz]), np.array([a.wx, a.wy, a.wz]))
+            if j < 0:
+                w = case["walls"][-j - 1]
+                n = np.array(w["normal"], dtype=float)
+                n /= np.linalg.norm(n)
+                vc = vi - np.cross(radius[i] * wi, n)
+            else:
+                b = traj[j].loc[step]
+                xj = np.array([b.x, b.y, b.z])
+                n = (xi - xj) / np.linalg.norm(xi - xj)
+                vc = vi - np.array([b.vx, b.vy, b.vz]) - np.cross(radius[i] * wi + radius[j] * np.array(
+                    [b.wx, b.wy, b.wz]), n)
+            vt = max(vt, float(np.linalg.norm(vc - (vc @ n) * n)))
+        if s in row:
+            bound[row[s]] += 0.5 * _tangential_stiffness(case, i, j, float(c.overlap)) * (vt * dt) ** 2
+    return bound
+
+
+def _coulomb_check(resolved, model):
+    if model == "proposed":
+        return resolved["case"]["contact"].get("coulomb_check") or "elastic"
+    return registry.model(model).coulomb_check
+
+
+def second_law_checks(resolved, runs):
+    """MODEL.md §7.4 on every native run with an energy ledger: the largest decrease of each dissipation
+    column from one output row to the next, over |E0|. diss_normal, diss_tangential: at most the round-off
+    bound. diss_friction of the elastic-check models: at most the round-off bound plus k_t |v_t dt|^2 / 2 per
+    step (the branch condition's bound; every row when output.every is 1). Total-check runs: a decrease is a
+    known deviation of the model class (TOTAL_CHECK_REASON), reported with its size."""
+    out = []
+    for label, run in runs.items():
+        if not label.startswith("native:") or isinstance(run, str) or run.energy.empty or len(run.energy) < 2:
+            continue
+        model = label.split(":", 1)[1]
+        e0 = abs(float(run.summary["energy"]["E0"]))
+        if not e0 > 0:
+            continue
+        for term in DISSIPATION_TERMS:
+            d = run.energy[term].to_numpy(dtype=float)
+            dip = np.maximum(0.0, -(d[1:] - d[:-1]))
+            allowed = np.full(len(dip), SECOND_LAW_TOLERANCE * e0)
+            total_check = term == "diss_friction" and _coulomb_check(resolved, model) == "total"
+            if term == "diss_friction" and not total_check and int(run.summary["case"].get("output", {}).get(
+                    "every", 1)) == 1:
+                allowed += _slip_turn_bound(resolved["case"], run)[1:]
+            k = int(np.argmax(dip / allowed))
+            c = Check("second_law", label, f"{term}_max_decrease_over_E0", float(dip[k]) / e0 + 0.0, 0.0,
+                      float(allowed[k]) / e0, bool(dip[k] <= allowed[k]))
+            if total_check and not c.passed:
+                c.known_deviation = TOTAL_CHECK_REASON
+            out.append(c)
+    return out
+
+
 def replica_checks(oracles, runs):
     """The replica gate (diff.replica_verdicts: x, v, w, energy, force, contact steps) of every replica pair."""
     out = []
@@ -162,6 +267,7 @@ def evaluate(oracles, resolved, runs, analytical_runs):
                 continue  # no tangential force: nothing slides against friction, nothing sticks
             checks += analytical_checks(name, tol, resolved, label, run)
     checks += energy_checks(oracles, runs)
+    checks += second_law_checks(resolved, runs)
     checks += replica_checks(oracles, runs)
     for c in checks:
         for dev in oracles.known_deviations:
