@@ -4,7 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "../kernel/normal_force.h"
+#include "../kernel/tangential_stiffness.h"
 #include "json_writer.h"
 
 namespace demv {
@@ -31,21 +31,29 @@ int name_index(const YAML::Node& n, const char* key, const std::array<std::strin
   throw std::runtime_error(std::string("demv law: pair field '") + key + "' has the unknown value '" + s + "'");
 }
 
-NormalParameters parameters_of(const YAML::Node& pair) {
+PairParameters parameters_of(const YAML::Node& pair) {
   if (!pair || !pair.IsMap()) throw std::runtime_error("demv law: the query needs a 'pair' object");
-  NormalParameters p;
-  p.law = static_cast<NormalLaw>(name_index(pair, "normal", kNormalLawNames));
-  p.damping = static_cast<DampingModel>(name_index(pair, "damping", kDampingModelNames));
-  p.kn = number_field(pair, "kn");
-  p.youngs_eff = number_field(pair, "youngs_eff");
-  p.shear_eff = number_field(pair, "shear_eff");
-  p.beta = number_field(pair, "beta");
-  p.damping_coefficient = number_field(pair, "damping_coefficient_applied");
-  p.kt_factor = number_field(pair, "kt_factor");
-  const YAML::Node r = pair["tangential_damping_ratio"];
-  p.tangential_damping_ratio = (!r || r.IsNull()) ? -1.0 : number_field(pair, "tangential_damping_ratio");
+  PairParameters p;
+  const auto law = static_cast<NormalLaw>(name_index(pair, "normal", kNormalLawNames));
+  if (law == NormalLaw::hooke) {
+    p.normal.elastic = HookeElastic{number_field(pair, "kn")};
+  } else {
+    p.normal.elastic = HertzElastic{number_field(pair, "youngs_eff")};
+  }
+  const double c = number_field(pair, "damping_coefficient_applied");
+  switch (static_cast<DampingModel>(name_index(pair, "damping", kDampingModelNames))) {
+    case DampingModel::liggghts: p.normal.damping = LiggghtsDamping{number_field(pair, "beta"), law == NormalLaw::hertz}; break;
+    case DampingModel::tsuji: p.normal.damping = TsujiDamping{c}; break;
+    case DampingModel::viscoelastic: p.normal.damping = ViscoelasticDamping{c}; break;
+    case DampingModel::mass_velocity: p.normal.damping = MassVelocityDamping{c}; break;
+    case DampingModel::velocity: p.normal.damping = VelocityDamping{c}; break;
+  }
   const YAML::Node lf = pair["limit_force"];
-  p.limit_force = lf && lf.IsScalar() && lf.as<std::string>() == "true";
+  p.normal.limit_force = lf && lf.IsScalar() && lf.as<std::string>() == "true";
+  p.tangential.kappa = number_field(pair, "kt_factor");
+  p.tangential.shear_eff = number_field(pair, "shear_eff");
+  const YAML::Node r = pair["tangential_damping_ratio"];
+  if (r && !r.IsNull()) p.tangential.damping_ratio = number_field(pair, "tangential_damping_ratio");
   return p;
 }
 
@@ -58,7 +66,7 @@ std::string answer_law_query(const std::string& query_json) {
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(std::string("demv law: the query is not valid JSON: ") + e.what());
   }
-  const NormalParameters p = parameters_of(q["pair"]);
+  const PairParameters p = parameters_of(q["pair"]);
   const YAML::Node queries = q["queries"];
   if (!queries || !queries.IsSequence()) throw std::runtime_error("demv law: the query needs a 'queries' list");
   JsonWriter j;
@@ -66,13 +74,15 @@ std::string answer_law_query(const std::string& query_json) {
   for (const YAML::Node& item : queries) {
     if (!item.IsSequence() || item.size() != 4)
       throw std::runtime_error("demv law: each query is [overlap, r_eff, m_eff, vn]");
-    const NormalResult r =
-        normal_force(p, item[0].as<double>(), item[1].as<double>(), item[2].as<double>(), item[3].as<double>());
+    const NormalResult r = p.normal.evaluate(item[0].as<double>(), item[1].as<double>(), item[2].as<double>(),
+                                             item[3].as<double>());
+    // every tangential model with a stiffness has the Mindlin type (tangential_stiffness.h)
+    const TangentialStiffness t = mindlin_stiffness(p.normal, r, p.tangential);
     j.begin_object();
     const std::pair<const char*, double> fields[] = {
-        {"a", r.a},           {"kn", r.kn},           {"sn", r.sn},     {"f_elastic", r.f_elastic},
-        {"f_damping", r.f_damping}, {"f_total", r.f_total}, {"gamma_n", r.gamma_n}, {"kt", r.kt},
-        {"gamma_t", r.gamma_t}, {"potential", r.potential}};
+        {"a", r.elastic.a},   {"kn", r.elastic.kn},   {"sn", r.elastic.sn}, {"f_elastic", r.elastic.f_elastic},
+        {"f_damping", r.f_damping}, {"f_total", r.f_total}, {"gamma_n", r.gamma_n}, {"kt", t.kt},
+        {"gamma_t", t.gamma_t}, {"potential", r.elastic.potential}};
     for (const auto& [k, v] : fields) {
       j.key(k);
       j.number(v);

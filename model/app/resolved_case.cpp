@@ -86,7 +86,12 @@ std::string resolved_case_json(const Case& c) {
   j.begin_array();
   for (int a = 0; a < s.material_count; ++a) {
     for (int b = 0; b < s.material_count; ++b) {
-      const NormalParameters& p = s.parameters(a, b);
+      // the pair's slots, and the case's numbers behind them (every field for every law,
+      // as the reference adapters read them)
+      const PairParameters& p = s.parameters(a, b);
+      const Material& ma = c.materials[static_cast<std::size_t>(a)].material;
+      const Material& mb = c.materials[static_cast<std::size_t>(b)].material;
+      const double coefficient = c.contact.damping_coefficient.value_or(0.0);
       j.begin_object();
       j.key("materials");
       j.begin_array();
@@ -94,25 +99,25 @@ std::string resolved_case_json(const Case& c) {
       j.integer(b);
       j.end_array();
       j.key("normal");
-      j.string(kNormalLawNames[static_cast<std::size_t>(p.law)]);
+      j.string(kNormalLawNames[static_cast<std::size_t>(p.normal.law())]);
       j.key("damping");
-      j.string(kDampingModelNames[static_cast<std::size_t>(p.damping)]);
+      j.string(kDampingModelNames[static_cast<std::size_t>(p.normal.damping_model())]);
       j.key("kn");
-      j.number(p.kn);
+      j.number(c.contact.kn.value_or(0.0));
       j.key("youngs_eff");
-      j.number(p.youngs_eff);
+      j.number(effective_youngs_modulus(ma, mb));
       j.key("shear_eff");
-      j.number(p.shear_eff);
+      j.number(p.tangential.shear_eff);
       j.key("beta");
-      j.number(p.beta);
+      j.number(restitution_to_beta(c.contact.restitution));
       j.key("damping_coefficient_applied");
-      j.number(p.damping_coefficient);
+      j.number(c.contact.damping == DampingModel::tsuji ? tsuji_alpha(coefficient) : coefficient);
       j.key("kt_factor");
-      j.number(p.kt_factor);
+      j.number(p.tangential.kappa);
       j.key("tangential_damping_ratio");
-      if (p.tangential_damping_ratio < 0.0) j.null(); else j.number(p.tangential_damping_ratio);
+      if (p.tangential.damping_ratio) j.number(*p.tangential.damping_ratio); else j.null();
       j.key("limit_force");
-      j.boolean(p.limit_force);
+      j.boolean(p.normal.limit_force);
       j.end_object();
     }
   }

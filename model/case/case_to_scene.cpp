@@ -5,20 +5,32 @@ namespace demv {
 
 namespace {
 
-NormalParameters pair_parameters(const Case& c, const Material& a, const Material& b) {
+ElasticLaw elastic_law(const CaseContact& k, const Material& a, const Material& b) {
+  if (k.normal == NormalLaw::hooke) return HookeElastic{k.kn.value_or(0.0)};
+  return HertzElastic{effective_youngs_modulus(a, b)};
+}
+
+DampingLaw damping_law(const CaseContact& k) {
+  const double c = k.damping_coefficient.value_or(0.0);
+  switch (k.damping) {
+    case DampingModel::liggghts: return LiggghtsDamping{restitution_to_beta(k.restitution), k.normal == NormalLaw::hertz};
+    case DampingModel::tsuji: return TsujiDamping{tsuji_alpha(c)};
+    case DampingModel::viscoelastic: return ViscoelasticDamping{c};
+    case DampingModel::mass_velocity: return MassVelocityDamping{c};
+    case DampingModel::velocity: return VelocityDamping{c};
+  }
+  return LiggghtsDamping{};
+}
+
+PairParameters pair_parameters(const Case& c, const Material& a, const Material& b) {
   const CaseContact& k = c.contact;
-  NormalParameters p;
-  p.law = k.normal;
-  p.damping = k.damping;
-  p.kn = k.kn.value_or(0.0);
-  p.youngs_eff = effective_youngs_modulus(a, b);
-  p.shear_eff = effective_shear_modulus(a, b);
-  p.beta = restitution_to_beta(k.restitution);
-  p.damping_coefficient = k.damping_coefficient.value_or(0.0);
-  if (k.damping == DampingModel::tsuji) p.damping_coefficient = tsuji_alpha(p.damping_coefficient);
-  p.kt_factor = k.kt_over_kn.value_or(1.0);
-  p.tangential_damping_ratio = k.tangential_damping_ratio.value_or(-1.0);
-  p.limit_force = k.limit_force;
+  PairParameters p;
+  p.normal.elastic = elastic_law(k, a, b);
+  p.normal.damping = damping_law(k);
+  p.normal.limit_force = k.limit_force;
+  p.tangential.kappa = k.kt_over_kn.value_or(1.0);
+  p.tangential.shear_eff = effective_shear_modulus(a, b);
+  p.tangential.damping_ratio = k.tangential_damping_ratio;
   return p;
 }
 

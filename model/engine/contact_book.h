@@ -32,6 +32,7 @@
 #include "../kernel/normal_force.h"
 #include "../kernel/tangential_ledger.h"
 #include "../kernel/tangential_slot.h"
+#include "../kernel/tangential_stiffness.h"
 #include "features.h"
 #include "observer.h"
 #include "scene.h"
@@ -97,16 +98,16 @@ class ContactBook {
 
   /// Books one evaluated contact: ledger terms, episode extremes, the sample.
   void book(Record& rec, std::size_t i, long j, const ContactFrame& frame, const ContactArms& arms,
-            const NormalResult& nr, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+            const NormalResult& nr, double kt, const TangentialOutput& to, const Vec3& vt, bool update_history) {
     if constexpr (kUseLedger) {
-      pe_normal_pass_ += nr.potential;
-      pe_tangential_pass_ += spring_energy(to.f_elastic, nr.kt);
+      pe_normal_pass_ += nr.potential();
+      pe_tangential_pass_ += spring_energy(to.f_elastic, kt);
       if (update_history) {
-        ledger_.coupling += coupling_increment(rec.f_prev.squaredNorm(), rec.kt_prev, nr.kt);
-        ledger_.diss_friction += friction_increment(to.f_start, to.f_elastic, vt, s_.dt, nr.kt);
+        ledger_.coupling += coupling_increment(rec.f_prev.squaredNorm(), rec.kt_prev, kt);
+        ledger_.diss_friction += friction_increment(to.f_start, to.f_elastic, vt, s_.dt, kt);
       }
       rec.f_prev = to.f_elastic;
-      rec.kt_prev = nr.kt;
+      rec.kt_prev = kt;
       PendingViscous& pv = rec.pending;
       pv.n = frame.n;
       pv.arms = arms;
@@ -114,6 +115,7 @@ class ContactBook {
       pv.f_tangential = to.f_viscous;
     } else {
       (void)arms;
+      (void)kt;
       (void)vt;
       (void)update_history;
     }

@@ -35,6 +35,7 @@
 #include "../kernel/contact_frame.h"
 #include "../kernel/materials.h"
 #include "../kernel/normal_force.h"
+#include "../kernel/tangential_stiffness.h"
 #include "../kernel/tangential_slot.h"
 #include "contact_book.h"
 #include "features.h"
@@ -272,7 +273,7 @@ class Replayer {
     const bool wall = c.j < 0;
     const Particle* pj = wall ? nullptr : &ps[static_cast<std::size_t>(c.j)];
     const int mj = wall ? s_.walls[static_cast<std::size_t>(-c.j - 1)].material : pj->material;
-    const NormalParameters& np = s_.parameters(pi.material, mj);
+    const PairParameters& pp = s_.parameters(pi.material, mj);
     const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
     const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
 
@@ -281,7 +282,8 @@ class Replayer {
     const ContactVelocity cv = contact_velocity(c.frame, c.arms, pi.v, wall ? zero : pj->v,
                                                 kUseRotation ? pi.w : zero,
                                                 (kUseRotation && !wall) ? pj->w : zero);
-    const NormalResult nr = normal_force(np, c.frame.overlap, r_eff, m_eff, cv.vn);
+    const NormalResult nr = pp.normal.evaluate(c.frame.overlap, r_eff, m_eff, cv.vn);
+    const TangentialStiffness ts = model_.stiffness(pp.normal, nr, pp.tangential);
     const Vec3 ft = c.force - nr.f_total * c.frame.n;
     const double mismatch = std::fabs(c.force.dot(c.frame.n) - nr.f_total) /
                             std::max({c.force.norm(), std::fabs(nr.f_total), 1e-300});
@@ -291,9 +293,9 @@ class Replayer {
     tin.n = c.frame.n;
     tin.vt = cv.vt;
     tin.dt = s_.dt;
-    tin.kt = nr.kt;
-    tin.a = nr.a;
-    tin.gamma_t = nr.gamma_t;
+    tin.kt = ts.kt;
+    tin.a = nr.a();
+    tin.gamma_t = ts.gamma_t;
     tin.fn = nr.f_total;
     tin.mu = s_.mu;
     tin.update_history = update;
@@ -304,20 +306,20 @@ class Replayer {
     Vec3 fe = Vec3::Zero();
     if constexpr (T::history_size > 0) {
       if (code_ == ReferenceCode::liggghts) {
-        fe = (to.state != SlipState::stick && !update) ? ft : Vec3(-nr.kt * c.code_history);
+        fe = (to.state != SlipState::stick && !update) ? ft : Vec3(-ts.kt * c.code_history);
         store_vec(rec.history, c.code_history);
       } else {
-        if (update) fe = ft + nr.gamma_t * cv.vt;
-        store_vec(rec.history, kForceHistory ? fe : (nr.kt > 0.0 ? Vec3(-fe / nr.kt) : zero));
-        if constexpr (T::history_size > 3) rec.history[3] = update ? nr.a : carried[3];
+        if (update) fe = ft + ts.gamma_t * cv.vt;
+        store_vec(rec.history, kForceHistory ? fe : (ts.kt > 0.0 ? Vec3(-fe / ts.kt) : zero));
+        if constexpr (T::history_size > 3) rec.history[3] = update ? nr.a() : carried[3];
       }
-      const double scale = std::max({fe.norm(), s_.mu * std::fabs(nr.f_total), nr.gamma_t * cv.vt.norm(), 1e-300});
+      const double scale = std::max({fe.norm(), s_.mu * std::fabs(nr.f_total), ts.gamma_t * cv.vt.norm(), 1e-300});
       if (update && (to.f_elastic - fe).norm() > kReplayElasticTolerance * scale) ++checks_.state_disagreements;
     }
     to.force = ft;
     to.f_elastic = fe;
     to.f_viscous = ft - fe;
-    book_.book(rec, c.i, c.j, c.frame, c.arms, nr, to, cv.vt, update);
+    book_.book(rec, c.i, c.j, c.frame, c.arms, nr, ts.kt, to, cv.vt, update);
   }
 
   Scene& s_;

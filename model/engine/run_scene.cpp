@@ -15,7 +15,7 @@ unsigned required_features(const Scene& scene, const ModelChoice& model, bool le
 
 RunResult run_scene(Scene& scene, const ModelChoice& model, unsigned features, StepObserver& observer) {
   switch (model.tangential) {
-    case TangentialKind::proposed: return run_with_model(scene, ProposedTangential{model.coulomb_check}, features, observer);
+    case TangentialKind::proposed: return run_with_model(scene, ProposedTangential{{}, model.coulomb_check}, features, observer);
     case TangentialKind::liggghts_history: return run_with_model(scene, LiggghtsHistoryTangential{}, features, observer);
     case TangentialKind::incremental_rescale:
       return run_with_model(scene, IncrementalRescaleTangential{}, features, observer);

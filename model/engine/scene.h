@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "../kernel/materials.h"
-#include "../kernel/normal_force.h"
+#include "../kernel/tangential_stiffness.h"
 #include "../kernel/vec3.h"
 
 namespace demv {
@@ -41,10 +41,10 @@ struct Scene {
   long steps = 0;
   double mu = 0.0;
   int material_count = 0;
-  /// normal-slot parameters by material pair, row-major material_count^2
-  std::vector<NormalParameters> pair_parameters;
+  /// both slots' parameters by material pair, row-major material_count^2
+  std::vector<PairParameters> pair_parameters;
 
-  const NormalParameters& parameters(int mi, int mj) const {
+  const PairParameters& parameters(int mi, int mj) const {
     return pair_parameters[static_cast<std::size_t>(mi) * static_cast<std::size_t>(material_count) +
                            static_cast<std::size_t>(mj)];
   }

@@ -24,6 +24,7 @@
 
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
+#include "../kernel/tangential_stiffness.h"
 #include "../kernel/tangential_slot.h"
 #include "contact_book.h"
 #include "features.h"
@@ -115,7 +116,7 @@ class Stepper {
     const bool wall = j < 0;
     Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
     const int mj = wall ? s_.walls[static_cast<std::size_t>(-j - 1)].material : pj->material;
-    const NormalParameters& np = s_.parameters(pi.material, mj);
+    const PairParameters& pp = s_.parameters(pi.material, mj);
     const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
     const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
 
@@ -126,9 +127,10 @@ class Stepper {
     const ContactVelocity cv = contact_velocity(frame, arms, pi.v, wall ? zero : pj->v,
                                                 kUseRotation ? pi.w : zero,
                                                 (kUseRotation && !wall) ? pj->w : zero);
-    const NormalResult nr = normal_force(np, frame.overlap, r_eff, m_eff, cv.vn);
+    const NormalResult nr = pp.normal.evaluate(frame.overlap, r_eff, m_eff, cv.vn);
+    const TangentialStiffness ts = model_.stiffness(pp.normal, nr, pp.tangential);
     const TangentialOutput to =
-        model_.evaluate(std::span<double, T::history_size>(rec.history), tangential_input(frame, cv, nr, update_history));
+        model_.evaluate(std::span<double, T::history_size>(rec.history), tangential_input(frame, cv, nr, ts, update_history));
 
     const Vec3 force = nr.f_total * frame.n + to.force;
     pi.f += force;
@@ -138,18 +140,18 @@ class Stepper {
       pi.t -= arms.torque_i * tor;
       if (!wall) pj->t -= arms.torque_j * tor;
     }
-    book_.book(rec, i, j, frame, arms, nr, to, cv.vt, update_history);
+    book_.book(rec, i, j, frame, arms, nr, ts.kt, to, cv.vt, update_history);
   }
 
   TangentialInput tangential_input(const ContactFrame& frame, const ContactVelocity& cv, const NormalResult& nr,
-                                   bool update_history) const {
+                                   const TangentialStiffness& ts, bool update_history) const {
     TangentialInput tin;
     tin.n = frame.n;
     tin.vt = cv.vt;
     tin.dt = s_.dt;
-    tin.kt = nr.kt;
-    tin.a = nr.a;
-    tin.gamma_t = nr.gamma_t;
+    tin.kt = ts.kt;
+    tin.a = nr.a();
+    tin.gamma_t = ts.gamma_t;
     tin.fn = nr.f_total;
     tin.mu = s_.mu;
     tin.update_history = update_history;

@@ -14,10 +14,11 @@
 #include <string_view>
 
 #include "tangential_slot.h"
+#include "tangential_stiffness.h"
 
 namespace demv {
 
-struct IncrementalRescaleTangential {
+struct IncrementalRescaleTangential : MindlinStiffness {
   static constexpr std::size_t history_size = 3;
   static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "incremental_rescale";

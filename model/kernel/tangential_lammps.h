@@ -25,6 +25,7 @@
 #include <string_view>
 
 #include "tangential_slot.h"
+#include "tangential_stiffness.h"
 
 namespace demv {
 
@@ -32,7 +33,7 @@ namespace demv {
 inline constexpr double kLammpsFrameEpsilon = 1e-10;
 
 template <bool ForceHistory, bool Rescale>
-struct LammpsTangential {
+struct LammpsTangential : MindlinStiffness {
   static constexpr std::size_t history_size = Rescale ? 4 : 3;
   static constexpr ArmConvention arms = ArmConvention::lammps;
   static constexpr bool force_history = ForceHistory;  // h is the force itself, not a displacement

@@ -5,10 +5,11 @@
 #include <string_view>
 
 #include "tangential_slot.h"
+#include "tangential_stiffness.h"
 
 namespace demv {
 
-struct NoTangential {
+struct NoTangential : MindlinStiffness {
   static constexpr std::size_t history_size = 0;
   static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "none";

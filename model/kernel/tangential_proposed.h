@@ -22,12 +22,13 @@
 
 #include "slip_fraction.h"
 #include "tangential_slot.h"
+#include "tangential_stiffness.h"
 
 namespace demv {
 
 enum class CoulombCheck { elastic, total };
 
-struct ProposedTangential {
+struct ProposedTangential : MindlinStiffness {
   static constexpr std::size_t history_size = 3;
   static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "proposed";

@@ -4,6 +4,8 @@
 //   static constexpr std::size_t history_size;   // doubles of per-contact history
 //   static constexpr ArmConvention arms;         // contact radii convention
 //   static constexpr std::string_view name;
+//   TangentialStiffness stiffness(const NormalSlot&, const NormalResult&, const TangentialParameters&) const;
+//                                                // its own k_t and gamma_t (tangential_stiffness.h)
 //   TangentialOutput evaluate(std::span<double, history_size>, const TangentialInput&) const;
 // It owns nothing but its parameters; the engine owns the history.
 //

@@ -1,0 +1,55 @@
+// tangential_stiffness.h — k_t and gamma_t, which each tangential model
+// computes from what the normal slot gives it (model/MODEL.md §2, §3).
+//
+// Mindlin-type stiffness (every model here):
+//   hooke k_t = kappa k_n;  hertz k_t = kappa 8 G* a   (kappa = kt_over_kn, 1 = Mindlin)
+// Damping: gamma_t = r_t gamma_n, r_t = the given ratio, else sqrt(k_t / S_n)
+//   (equal damping ratios: reproduces both LIGGGHTS forms -2 beta sqrt(m* k_t) and
+//   -2 sqrt(5/6) beta sqrt(S_t m*), and is the xgammat LAMMPS needs to match them).
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "normal_force.h"
+
+namespace demv {
+
+/// Per material pair: what the tangential slot needs besides the normal result.
+struct TangentialParameters {
+  double kappa = 1.0;                            // kt_over_kn
+  double shear_eff = 0.0;                        // G* (LIGGGHTS' form)
+  std::optional<double> damping_ratio;           // r_t; absent: sqrt(k_t / S_n)
+};
+
+struct TangentialStiffness {
+  double kt = 0.0;
+  double gamma_t = 0.0;
+};
+
+/// k_t of the Mindlin type for the pair's elastic law, and gamma_t.
+inline TangentialStiffness mindlin_stiffness(const NormalSlot& slot, const NormalResult& nr,
+                                             const TangentialParameters& p) {
+  TangentialStiffness s;
+  s.kt = slot.law() == NormalLaw::hooke ? p.kappa * nr.elastic.kn : p.kappa * 8.0 * p.shear_eff * nr.elastic.a;
+  const double ratio = p.damping_ratio ? *p.damping_ratio
+                       : nr.elastic.sn > 0.0 ? std::sqrt(s.kt / nr.elastic.sn)
+                                             : 0.0;
+  s.gamma_t = ratio * nr.gamma_n;
+  return s;
+}
+
+/// The stiffness every model uses unless it defines its own.
+struct MindlinStiffness {
+  TangentialStiffness stiffness(const NormalSlot& slot, const NormalResult& nr, const TangentialParameters& p) const {
+    return mindlin_stiffness(slot, nr, p);
+  }
+};
+
+/// Per material pair: both slots' parameters.
+struct PairParameters {
+  NormalSlot normal;
+  TangentialParameters tangential;
+};
+
+}  // namespace demv
