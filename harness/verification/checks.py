@@ -208,7 +208,7 @@ def second_law_checks(resolved, runs):
     """MODEL.md §7.4 on every native run with an energy ledger: the largest decrease of each dissipation
     column from one output row to the next, over |E0|. diss_normal, diss_tangential: at most the round-off
     bound. diss_friction of the elastic-check models: at most the round-off bound plus k_t |v_t dt|^2 / 2 per
-    step (the branch condition's bound; every row when output.every is 1). Total-check runs: a decrease is a
+    contact and step (the branch condition's bound; times output.every per row). Total-check runs: a decrease is a
     known deviation of the model class (TOTAL_CHECK_REASON), reported with its size."""
     out = []
     for label, run in runs.items():
@@ -223,9 +223,10 @@ def second_law_checks(resolved, runs):
             dip = np.maximum(0.0, -(d[1:] - d[:-1]))
             allowed = np.full(len(dip), SECOND_LAW_TOLERANCE * e0)
             total_check = term == "diss_friction" and _coulomb_check(resolved, model) == "total"
-            if term == "diss_friction" and not total_check and int(run.summary["case"].get("output", {}).get(
-                    "every", 1)) == 1:
-                allowed += _slip_turn_bound(resolved["case"], run)[1:]
+            if term == "diss_friction" and not total_check:
+                # output.every > 1: a row spans `every` steps, each bounded (with the row's v_t and k_t)
+                every = int((run.summary["case"].get("output") or {}).get("every", 1))
+                allowed += every * _slip_turn_bound(resolved["case"], run)[1:]
             k = int(np.argmax(dip / allowed))
             c = Check("second_law", label, f"{term}_max_decrease_over_E0", float(dip[k]) / e0 + 0.0, 0.0,
                       float(allowed[k]) / e0, bool(dip[k] <= allowed[k]))
