@@ -50,10 +50,13 @@ LAMMPS 29Sep2021 (`pair_style granular`, `fix wall/gran granular`)
   + 4.8218 e^6 as LAMMPS evaluates it. e' is not a restitution coefficient.
   damping tsuji|viscoelastic|mass_velocity|velocity: the case's coefficient as is.
 * tangential: lammps_linear_history -> `linear_history kt xgammat mu`, kt = kappa k_n
-  (hooke only: LAMMPS' kt is constant); lammps_mindlin[_rescale][_force] ->
+  (hooke) or the case's constant contact.kt (required with hertz: LAMMPS' kt is
+  constant); lammps_mindlin[_rescale][_force] ->
   `mindlin|mindlin_rescale|mindlin/force|mindlin_rescale/force kt xgammat mu` with
-  the explicit kt = kappa 8 G* (LAMMPS multiplies it by a; hertz only), not NULL, so
-  that the wall (whose NULL means something else) and kappa work alike;
+  the explicit kt = kappa 8 G* (LAMMPS multiplies it by a, with hooke too), not NULL,
+  so that the wall (whose NULL means something else) and kappa work alike;
+  where k_t / S_n is not constant (linear_history with hertz, mindlin with hooke)
+  the case must give tangential_damping_ratio, since xgammat is a constant;
   none -> `linear_nohistory 0 0`.
   xgammat multiplies the normal damping prefactor: xgammat = r_t =
   tangential_damping_ratio or sqrt(k_t/S_n) (hertz sqrt(8 kappa G* / (2 E*)),
@@ -259,8 +262,9 @@ def _ratio(p) -> Optional[float]:
 def check_offered(code, case, keywords):
     """The code's keyword of the case's tangential model; a HarnessError when the model registry says the
     code does not offer it with the case's normal law (or the mapping has no keyword for it)."""
-    normal = case.pair(0, 0).normal
-    why = registry.offer_problem(code, case.tangential, normal)
+    pair = case.pair(0, 0)
+    normal = pair.normal
+    why = registry.offer_problem(code, case.tangential, pair)
     if why:
         others = [c for c in registry.REFERENCE_CODES if c != code and
                   registry.model(case.tangential).offered(c, normal)] if case.tangential in registry.names() else []
@@ -446,13 +450,23 @@ def _lammps_model(case, p, mats, wall: bool) -> Tuple[str, List[MappingNote]]:
     if model == "linear_nohistory":
         tangential = "linear_nohistory 0.0 0.0"
     else:
-        xgt = _ratio(p)
-        if model == "linear_history":  # constant k_t: offered with hooke only
-            kt = p.kt_factor * p.kn
-            ktnote = "kt = kappa k_n"
-        else:  # k_t = kt a (a = sqrt(R* delta)): offered with hertz only
+        if model == "linear_history":  # LAMMPS: a constant k_t
+            if p.normal == "hertz" and p.kt is None:
+                raise HarnessError("LAMMPS linear_history has a constant k_t: with normal: hertz the case must give "
+                                   "it as contact.kt (N/m; without it the native lammps_linear_history takes the "
+                                   "Mindlin-type kappa 8 G* a, which LAMMPS cannot express)")
+            kt = p.kt if p.kt is not None else p.kt_factor * p.kn
+            ktnote = "kt = contact.kt" if p.kt is not None else "kt = kappa k_n"
+            constant_ratio = p.normal == "hooke"  # k_t / S_n constant: hooke only
+        else:  # LAMMPS: k_t = kt a (a = sqrt(R* delta)), with either normal law
             kt = p.kt_factor * 8.0 * p.shear_eff
             ktnote = "kt = kappa 8 G* (LAMMPS: k_t = kt a)"
+            constant_ratio = p.normal == "hertz"  # k_t / S_n = kappa 8 G* / (2 E*)
+        if p.tangential_damping_ratio is None and not constant_ratio:
+            raise HarnessError(f"LAMMPS {model} with normal: {p.normal} has gamma_t = xgammat gamma_n with a constant "
+                               f"xgammat, while the native default r_t = sqrt(k_t / S_n) varies with the overlap "
+                               f"here: give contact.tangential_damping_ratio (e.g. 0)")
+        xgt = _ratio(p)
         tangential = f"{model} {num(kt)} {num(xgt)} {num(case.friction)}"
         notes.append(MappingNote(f"{where} tangential {model} kt", num(kt), ktnote))
         notes.append(MappingNote(f"{where} xgammat", num(xgt),

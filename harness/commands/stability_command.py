@@ -238,7 +238,7 @@ def _instance_runs(args, study, inst, case, pred, note):
         rise, _ = stability.energy_rise(r)
         ref_rise[model] = 0.0 if rise is None else rise
     rows = []
-    for code, model in study.pairs(case.pair(0, 0).normal, note=note):
+    for code, model in study.pairs(case.pair(0, 0), note=note):
         if model not in refs:
             continue
         classes, bad_run = [], 0

@@ -182,7 +182,7 @@ def _sweep(args, study, case, pred):
     T = case.steps * case.dt
     print(f"sweep {case.name}: run length {T:.4g} s")
     print(describe(pred))
-    pairs = study.pairs(case.pair(0, 0).normal)
+    pairs = study.pairs(case.pair(0, 0))
     for n in study.notes:
         print(f"  {n}")
 

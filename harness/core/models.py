@@ -7,7 +7,10 @@
      "offered_by": {"liggghts": ["hertz", "hooke"]}}
 
 `offered_by` maps a reference code to the normal laws with which it offers the
-model (a code that is absent, or has no laws, does not offer it). The harness
+model (a code that is absent, or has no laws, does not offer it); `requires`
+maps a code and a normal law to the contact fields a case must give for the
+code to express the model (e.g. LAMMPS linear_history with hertz needs the
+constant `kt`). The harness
 and the reference adapters hold no list of models or offers of their own: they
 ask this module, which runs `demv models --json` once per process, when first
 asked.
@@ -37,13 +40,23 @@ class Model:
     coulomb_check: str                       # which force the limit is checked on
     arms: str                                # contact-arm convention
     offered_by: Dict[str, Tuple[str, ...]]   # reference code -> normal laws it offers the model with
+    requires: Dict[str, Dict[str, Tuple[str, ...]]] = None  # code -> normal law -> contact fields needed
 
-    def offered(self, code: str, normal: Optional[str] = None) -> bool:
-        """Whether `code` offers the model (with the normal law `normal`, when given); native always does."""
+    def missing_fields(self, code: str, pair) -> Tuple[str, ...]:
+        """The contact fields `pair` (a resolved PairParameters) lacks for `code` to run the model."""
+        if pair is None or isinstance(pair, str):
+            return ()
+        need = (self.requires or {}).get(code, {}).get(pair.normal, ())
+        return tuple(f for f in need if getattr(pair, f, None) is None)
+
+    def offered(self, code: str, normal=None) -> bool:
+        """Whether `code` offers the model; `normal` is the normal law, or the case's PairParameters (then the
+        fields the code needs must be given too). Native always does."""
         if code == "native":
             return True
         laws = self.offered_by.get(code, ())
-        return bool(laws) and (normal is None or normal in laws)
+        law = getattr(normal, "normal", normal)
+        return bool(laws) and (law is None or law in laws) and not self.missing_fields(code, normal)
 
     @property
     def native_only(self) -> bool:
@@ -73,9 +86,12 @@ def parse(text: str) -> List[Model]:
         offers = m["offered_by"] or {}
         if not isinstance(offers, dict) or not all(isinstance(v, list) for v in offers.values()):
             raise HarnessError(f"`demv models --json`: offered_by of {m['name']} is not a map of code to normal laws")
+        requires = m.get("requires") or {}
         out.append(Model(str(m["name"]), str(m["description"]), int(m["history_size"]), str(m["friction_limit"]),
                          str(m["coulomb_check"]), str(m["arms"]),
-                         {str(c): tuple(str(n) for n in laws) for c, laws in offers.items()}))
+                         {str(c): tuple(str(n) for n in laws) for c, laws in offers.items()},
+                         {str(c): {str(n): tuple(str(f) for f in fields) for n, fields in by_law.items()}
+                          for c, by_law in requires.items()}))
     return out
 
 
@@ -101,19 +117,26 @@ def model(name: str) -> Model:
     raise HarnessError(f"unknown tangential model '{name}' (valid: {', '.join(names())})")
 
 
-def offered(code: str, normal: str) -> List[str]:
-    """The models `code` runs with the normal law `normal` (native: every model)."""
+def offered(code: str, normal) -> List[str]:
+    """The models `code` runs with the normal law `normal`, or for the case's PairParameters `normal` (then
+    with the contact fields it gives; native: every model)."""
     return [m.name for m in models() if m.offered(code, normal)]
 
 
-def offer_problem(code: str, name: str, normal: str) -> Optional[str]:
-    """None when `code` runs the model `name` with the normal law `normal`, else why not."""
+def offer_problem(code: str, name: str, normal) -> Optional[str]:
+    """None when `code` runs the model `name` with the normal law `normal` (or the case's PairParameters),
+    else why not."""
     m = next((m for m in models() if m.name == name), None)
     if m is None:
         return f"the native runner has no model {name}"
     if m.offered(code, normal):
         return None
     laws = m.offered_by.get(code, ())
+    law = getattr(normal, "normal", normal)
     if not laws:
         return f"{code} does not offer {name}"
-    return f"{code} offers {name} only with normal: {', '.join(laws)} (the case has {normal})"
+    if law in laws:
+        missing = m.missing_fields(code, normal)
+        return (f"{code} runs {name} with normal: {law} only when the case gives "
+                + ", ".join(f"contact.{f}" for f in missing))
+    return f"{code} offers {name} only with normal: {', '.join(laws)} (the case has {law})"

@@ -56,6 +56,7 @@ class PairParameters:
     kt_factor: float  # kappa
     tangential_damping_ratio: Optional[float]  # r_t; None: sqrt(k_t / S_n)
     limit_force: bool
+    kt: Optional[float] = None  # N/m: the constant k_t of lammps_linear_history (contact.kt)
 
 
 @dataclass
@@ -134,6 +135,7 @@ def parse_resolved(text: str) -> ResolvedCase:
             damping_coefficient=p["damping_coefficient_applied"],
             kt_factor=p["kt_factor"],
             tangential_damping_ratio=p["tangential_damping_ratio"],
+            kt=p.get("kt"),
             limit_force=p["limit_force"],
         )
     coefficient = contact.get("damping_coefficient")

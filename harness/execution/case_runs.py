@@ -15,7 +15,8 @@ from harness.execution.execute import RunSpec, execute
 
 
 def plan(normal, codes=registry.CODES, models=None):
-    """The runs of a case whose normal law is `normal` (hooke | hertz): the native runs of `models`
+    """The runs of a case whose normal law is `normal` (hooke | hertz, or the case's PairParameters, whose
+    given contact fields then count too): the native runs of `models`
     (default: every model), each reference code's of the models it offers with `normal` (of `models`)."""
     specs = []
     for code in codes:

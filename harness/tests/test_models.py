@@ -53,6 +53,42 @@ class Parse(unittest.TestCase):
                          '"coulomb_check": "none", "arms": "liggghts"}]')
 
 
+REQUIRES = """[
+ {"name": "lammps_linear_history", "description": "LAMMPS linear_history", "history_size": 3,
+  "friction_limit": "mu |F_n|", "coulomb_check": "total", "arms": "lammps",
+  "offered_by": {"lammps": ["hooke", "hertz"]},
+  "requires": {"lammps": {"hooke": [], "hertz": ["kt", "tangential_damping_ratio"]}}}
+]
+"""
+
+
+class Requires(unittest.TestCase):
+    """A code that offers a model with a law only when the case gives some contact fields."""
+
+    def pair(self, normal, kt=None, ratio=None):
+        return mock.Mock(normal=normal, kt=kt, tangential_damping_ratio=ratio)
+
+    def test_fields_decide_the_offer(self):
+        (m,) = models.parse(REQUIRES)
+        self.assertTrue(m.offered("lammps", self.pair("hooke")))
+        self.assertFalse(m.offered("lammps", self.pair("hertz")))
+        self.assertFalse(m.offered("lammps", self.pair("hertz", kt=2e5)))
+        self.assertTrue(m.offered("lammps", self.pair("hertz", kt=2e5, ratio=0.0)))
+        self.assertTrue(m.offered("lammps", "hertz"))  # a bare law: the fields are not known
+        self.assertEqual(m.missing_fields("lammps", self.pair("hertz", ratio=0.0)), ("kt",))
+
+    def test_problem_names_the_missing_field(self):
+        saved = models._registry
+        models._registry = models.parse(REQUIRES)
+        try:
+            why = models.offer_problem("lammps", "lammps_linear_history", self.pair("hertz", ratio=0.0))
+            self.assertEqual(why, "lammps runs lammps_linear_history with normal: hertz only when the case gives "
+                                  "contact.kt")
+            self.assertIsNone(models.offer_problem("lammps", "lammps_linear_history", self.pair("hooke")))
+        finally:
+            models._registry = saved
+
+
 class Registry(unittest.TestCase):
     def setUp(self):
         self.saved = models._registry

@@ -42,7 +42,7 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
     oracles = load_oracles(case)
     rc = resolve(case, [])
     resolved = rc.raw  # demv resolve's JSON
-    specs = case_runs.plan(rc.pair(0, 0).normal, codes, models)
+    specs = case_runs.plan(rc.pair(0, 0), codes, models)
     runs = case_runs.run_all(case, specs, out_dir, progress=progress)
     numbers = {}
     for label, run in runs.items():

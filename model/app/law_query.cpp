@@ -52,6 +52,8 @@ PairParameters parameters_of(const YAML::Node& pair) {
   p.normal.limit_force = lf && lf.IsScalar() && lf.as<std::string>() == "true";
   p.tangential.kappa = number_field(pair, "kt_factor");
   p.tangential.shear_eff = number_field(pair, "shear_eff");
+  const YAML::Node kt = pair["kt"];
+  if (kt && !kt.IsNull()) p.tangential.kt = number_field(pair, "kt");
   const YAML::Node r = pair["tangential_damping_ratio"];
   if (r && !r.IsNull()) p.tangential.damping_ratio = number_field(pair, "tangential_damping_ratio");
   return p;

@@ -36,6 +36,26 @@ std::string models_json() {
       j.end_array();
     }
     j.end_object();
+    j.key("requires");  // code -> normal law -> contact fields the case must give
+    j.begin_object();
+    for (std::size_t k = 0; k < m.offer_count; ++k) {
+      const CodeOffer& o = m.offered_by[k];
+      j.key(std::string(o.code));
+      j.begin_object();
+      for (std::size_t l = 0; l < o.count; ++l) {
+        j.key(std::string(o.normal_laws[l]));
+        j.begin_array();
+        std::string_view rest = o.requires_fields[l];
+        while (!rest.empty()) {
+          const std::size_t sp = rest.find(' ');
+          j.string(rest.substr(0, sp));
+          rest = sp == std::string_view::npos ? std::string_view{} : rest.substr(sp + 1);
+        }
+        j.end_array();
+      }
+      j.end_object();
+    }
+    j.end_object();
     j.end_object();
   }
   j.end_array();
@@ -54,7 +74,10 @@ std::string models_table() {
       const CodeOffer& o = m.offered_by[k];
       if (!offers.empty()) offers += "; ";
       offers += std::string(o.code) + " (";
-      for (std::size_t l = 0; l < o.count; ++l) offers += (l ? ", " : "") + std::string(o.normal_laws[l]);
+      for (std::size_t l = 0; l < o.count; ++l) {
+        offers += (l ? ", " : "") + std::string(o.normal_laws[l]);
+        if (!o.requires_fields[l].empty()) offers += "*";
+      }
       offers += ")";
     }
     if (offers.empty()) offers = "native only";
@@ -63,6 +86,7 @@ std::string models_table() {
                   std::string(m.description).c_str());
     out += line;
   }
+  out += "* only when the case gives the contact fields `demv models --json` lists under \"requires\"\n";
   return out;
 }
 

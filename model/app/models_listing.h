@@ -8,7 +8,7 @@ namespace demv {
 
 /// A JSON array, one object per tangential model: name, description,
 /// history_size, history, friction_limit, coulomb_check, arms, offered_by
-/// ({code: [normal laws]}).
+/// ({code: [normal laws]}) and requires ({code: {normal law: [contact fields]}}).
 std::string models_json();
 
 /// The same as a text table.

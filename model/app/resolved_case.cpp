@@ -114,6 +114,8 @@ std::string resolved_case_json(const Case& c) {
       j.number(c.contact.damping == DampingModel::tsuji ? tsuji_alpha(coefficient) : coefficient);
       j.key("kt_factor");
       j.number(p.tangential.kappa);
+      j.key("kt");
+      if (p.tangential.kt) j.number(*p.tangential.kt); else j.null();
       j.key("tangential_damping_ratio");
       if (p.tangential.damping_ratio) j.number(*p.tangential.damping_ratio); else j.null();
       j.key("limit_force");

@@ -22,7 +22,7 @@ const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
 const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
 const std::vector<std::string> kContactKeys = {"normal",      "damping",    "damping_coefficient", "tangential",
                                                "coulomb_check", "restitution", "friction",          "kn",
-                                               "kt_over_kn",  "tangential_damping_ratio", "limit_force"};
+                                               "kt_over_kn",  "kt",         "tangential_damping_ratio", "limit_force"};
 const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
 const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material"};
 const std::vector<std::string> kOutputKeys = {"every", "energy"};
@@ -308,6 +308,7 @@ void read_contact(const Reader& rd, const YAML::Node& root, Case& c) {
   k.friction = rd.required_number(n, w, "friction", kNonNegative);
   k.kn = rd.optional_number(n, w, "kn", kPositive);
   k.kt_over_kn = rd.optional_number(n, w, "kt_over_kn", kPositive);
+  k.kt = rd.optional_number(n, w, "kt", kPositive);
   k.tangential_damping_ratio = rd.optional_number(n, w, "tangential_damping_ratio", kNonNegative);
   k.limit_force = rd.boolean(n, w, "limit_force", false);
   const Range coefficient_range = k.damping == DampingModel::tsuji ? kRestitution : kNonNegative;

@@ -31,6 +31,7 @@ struct CaseContact {
   double friction = 0.0;
   std::optional<double> kn;
   std::optional<double> kt_over_kn;
+  std::optional<double> kt;  // N/m: the constant k_t of lammps_linear_history (else its Mindlin-type k_t)
   std::optional<double> tangential_damping_ratio;
   bool limit_force = false;
 };

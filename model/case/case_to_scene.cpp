@@ -31,6 +31,7 @@ PairParameters pair_parameters(const Case& c, const Material& a, const Material&
   p.tangential.kappa = k.kt_over_kn.value_or(1.0);
   p.tangential.shear_eff = effective_shear_modulus(a, b);
   p.tangential.damping_ratio = k.tangential_damping_ratio;
+  p.tangential.kt = k.kt;
   return p;
 }
 

@@ -13,11 +13,14 @@
 
 namespace demv {
 
-/// A reference code and the normal laws with which it offers a model.
+/// A reference code and the normal laws with which it offers a model; with a
+/// law, the contact fields a case must give for the code to express it (space
+/// separated, e.g. "kt tangential_damping_ratio"; empty: none).
 struct CodeOffer {
   std::string_view code;
   std::array<std::string_view, 2> normal_laws{};  // empty entries unused
   std::size_t count = 0;
+  std::array<std::string_view, 2> requires_fields{};
 };
 
 struct TangentialModelInfo {
@@ -34,8 +37,9 @@ struct TangentialModelInfo {
 };
 
 namespace registry_detail {
-inline constexpr CodeOffer offer(std::string_view code, std::string_view law1, std::string_view law2 = {}) {
-  return CodeOffer{code, {law1, law2}, law2.empty() ? std::size_t{1} : std::size_t{2}};
+inline constexpr CodeOffer offer(std::string_view code, std::string_view law1, std::string_view law2 = {},
+                                 std::string_view requires1 = {}, std::string_view requires2 = {}) {
+  return CodeOffer{code, {law1, law2}, law2.empty() ? std::size_t{1} : std::size_t{2}, {requires1, requires2}};
 }
 template <class T>
 inline constexpr TangentialModelInfo info(TangentialKind kind, std::string_view description, std::string_view history,
@@ -65,24 +69,25 @@ inline constexpr std::array<TangentialModelInfo, 9> kTangentialModels = [] {
           "elastic force F_e", "mu max(F_n, 0)", "elastic"),
       info<LammpsLinearHistoryTangential>(
           TangentialKind::lammps_linear_history,
-          "LAMMPS granular linear_history: constant k_t, displacement history",
-          "shear displacement h", "mu |F_n|", "total", {offer("lammps", "hooke")}, 1),
+          "LAMMPS granular linear_history: constant k_t (contact.kt), displacement history",
+          "shear displacement h", "mu |F_n|", "total",
+          {offer("lammps", "hooke", "hertz", "", "kt tangential_damping_ratio")}, 1),
       info<LammpsMindlinTangential>(
           TangentialKind::lammps_mindlin,
-          "LAMMPS granular mindlin: k_t = 8 G* a, displacement history",
-          "shear displacement h", "mu |F_n|", "total", {offer("lammps", "hertz")}, 1),
+          "LAMMPS granular mindlin: k_t = kappa 8 G* a (either law), displacement history",
+          "shear displacement h", "mu |F_n|", "total", {offer("lammps", "hertz", "hooke", "", "tangential_damping_ratio")}, 1),
       info<LammpsMindlinRescaleTangential>(
           TangentialKind::lammps_mindlin_rescale,
           "LAMMPS mindlin_rescale: mindlin, history scaled by a/a_old on unloading",
-          "shear displacement h and contact radius a", "mu |F_n|", "total", {offer("lammps", "hertz")}, 1),
+          "shear displacement h and contact radius a", "mu |F_n|", "total", {offer("lammps", "hertz", "hooke", "", "tangential_damping_ratio")}, 1),
       info<LammpsMindlinForceTangential>(
           TangentialKind::lammps_mindlin_force,
           "LAMMPS mindlin/force: mindlin with an incremental force history",
-          "tangential force", "mu |F_n|", "total", {offer("lammps", "hertz")}, 1),
+          "tangential force", "mu |F_n|", "total", {offer("lammps", "hertz", "hooke", "", "tangential_damping_ratio")}, 1),
       info<LammpsMindlinRescaleForceTangential>(
           TangentialKind::lammps_mindlin_rescale_force,
           "LAMMPS mindlin_rescale/force: mindlin/force, scaled by a/a_old on unloading",
-          "tangential force and contact radius a", "mu |F_n|", "total", {offer("lammps", "hertz")}, 1),
+          "tangential force and contact radius a", "mu |F_n|", "total", {offer("lammps", "hertz", "hooke", "", "tangential_damping_ratio")}, 1),
       info<NoTangential>(TangentialKind::none, "no tangential force (frictionless)",
                          "none", "none", "none", {offer("lammps", "hertz", "hooke")}, 1),
   };

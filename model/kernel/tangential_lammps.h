@@ -14,9 +14,11 @@
 //   |F_s| > F_lim (and h != 0): the history is reset so that the total force sits
 //               at the limit, h = -(F_lim F_s/|F_s| + gamma_t v_t) / k_t (| without
 //               the -1/k_t for forces), F_s scaled to F_lim; h = 0: F_s = 0.
-// k_t is the slot's stiffness: for mindlin it is 8 G* a as LAMMPS computes it;
-// for linear_history LAMMPS takes a constant k_t, reproduced with the hooke law
-// (k_t = kappa k_n). The relative velocity uses the full radii, the torque arm
+// k_t as LAMMPS defines it (stiffness()): mindlin* k_t = KT a with KT = kappa 8 G*
+// (a = sqrt(R* delta), with the hooke law too); linear_history a constant k_t:
+// the case's `kt` when given, else kappa k_n with the hooke law (a constant) and,
+// with hertz, the Mindlin-type kappa 8 G* a (a native extension LAMMPS has no
+// counterpart of). The relative velocity uses the full radii, the torque arm
 // R - delta/2 (ArmConvention::lammps).
 #pragma once
 
@@ -32,13 +34,21 @@ namespace demv {
 /// LAMMPS pair_granular.cpp: `#define EPSILON 1e-10`, the threshold of the frame update.
 inline constexpr double kLammpsFrameEpsilon = 1e-10;
 
-template <bool ForceHistory, bool Rescale>
-struct LammpsTangential : MindlinStiffness {
+template <bool ForceHistory, bool Rescale, bool ConstantStiffness = false>
+struct LammpsTangential {
   static constexpr std::size_t history_size = Rescale ? 4 : 3;
   static constexpr ArmConvention arms = ArmConvention::lammps;
   static constexpr bool force_history = ForceHistory;  // h is the force itself, not a displacement
 
   static Vec3 elastic_force(const Vec3& h, double kt) { return ForceHistory ? h : Vec3(-kt * h); }
+
+  TangentialStiffness stiffness(const NormalSlot& slot, const NormalResult& nr, const TangentialParameters& p) const {
+    if constexpr (ConstantStiffness) {
+      return p.kt ? with_damping(*p.kt, nr, p) : mindlin_stiffness(slot, nr, p);
+    } else {
+      return with_damping(p.kappa * 8.0 * p.shear_eff * nr.elastic.a, nr, p);
+    }
+  }
 
   TangentialOutput evaluate(std::span<double, history_size> hist, const TangentialInput& in) const {
     TangentialOutput out;
@@ -90,7 +100,7 @@ struct LammpsTangential : MindlinStiffness {
   }
 };
 
-struct LammpsLinearHistoryTangential : LammpsTangential<false, false> {
+struct LammpsLinearHistoryTangential : LammpsTangential<false, false, true> {
   static constexpr std::string_view name = "lammps_linear_history";
 };
 struct LammpsMindlinTangential : LammpsTangential<false, false> {
