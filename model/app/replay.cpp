@@ -231,9 +231,12 @@ ReplayRun replay_case(const Case& c, ReferenceCode code, const fs::path& steps_f
       throw std::runtime_error("the forces are not explained by the contacts: at step " + std::to_string(k.worst_step) +
                                " the per-atom force balance leaves " + format_number(k.max_balance_residual) +
                                " of the force scale (allowed 1e-8); the parameter mapping or the contact list is wrong");
-    if (k.max_normal_mismatch > kReplayNormalLimit)
+    const double normal_limit =
+        kReplayNormalLimit + (code == ReferenceCode::lammps ? kLammpsFrameEpsilon * c.contact.friction : 0.0);
+    if (k.max_normal_mismatch > normal_limit)
       throw std::runtime_error("the normal force differs from the native law by " + format_number(k.max_normal_mismatch) +
-                               " of the contact force (allowed 1e-8): the parameter mapping is wrong for this case");
+                               " of the contact force (allowed " + format_number(normal_limit) +
+                               "): the parameter mapping is wrong for this case");
     run.energy = writer.energy();
     CodeProvenance prov;
     prov.code = code == ReferenceCode::liggghts ? "liggghts" : "lammps";

@@ -33,6 +33,9 @@ struct ReplayRun {
 
 /// Largest force-balance residual and normal-force mismatch a replay accepts:
 /// beyond them the recovered contacts (or the parameter mapping) are wrong.
+/// LAMMPS leaves its history unrotated while |h . n| k_t <= 1e-10 F_lim
+/// (kLammpsFrameEpsilon), so its tangential force may have a normal part of up to
+/// 1e-10 mu |F_n|: for LAMMPS the normal limit is 1e-8 + 1e-10 mu.
 inline constexpr double kReplayBalanceLimit = 1e-8;
 inline constexpr double kReplayNormalLimit = 1e-8;
 
