@@ -194,7 +194,7 @@ ReplayRun replay_case(const Case& c, ReferenceCode code, const fs::path& steps_f
   const unsigned features = required_features(scene, c.contact.model, c.output_energy);
   StepsReader reader(steps_file);
   const StepsHeader h = read_header(reader, c, code);
-  RunWriter writer(out_dir, c.output_every, c.output_energy);
+  RunWriter writer(out_dir, c.output_every, c.output_energy, c.output_contacts, c.output_trajectory);
   ReplayRun run;
   try {
     const TangentialKind kind = c.contact.model.tangential;

@@ -48,10 +48,11 @@ void close_into_place(std::ofstream& f, const fs::path& dir, const char* name) {
 
 }  // namespace
 
-RunWriter::RunWriter(fs::path dir, long every, bool energy) : dir_(std::move(dir)), every_(every), energy_on_(energy) {
+RunWriter::RunWriter(fs::path dir, long every, bool energy, bool contacts, bool trajectory)
+    : dir_(std::move(dir)), every_(every), energy_on_(energy), contacts_on_(contacts), trajectory_on_(trajectory) {
   fs::create_directories(dir_);
-  trajectory_ = open_partial(dir_, "trajectory.csv", kTrajectoryHeader);
-  contacts_ = open_partial(dir_, "contacts.csv", kContactsHeader);
+  if (trajectory_on_) trajectory_ = open_partial(dir_, "trajectory.csv", kTrajectoryHeader);
+  if (contacts_on_) contacts_ = open_partial(dir_, "contacts.csv", kContactsHeader);
   if (energy_on_) energy_file_ = open_partial(dir_, "energy.csv", kEnergyHeader);
 }
 
@@ -72,7 +73,7 @@ void RunWriter::on_step(const StepView& view) {
     l += std::to_string(view.step);
     put(l, view.time);
   };
-  for (const Particle& p : view.particles) {
+  for (const Particle& p : trajectory_on_ ? view.particles : std::span<const Particle>{}) {
     head(line_);
     line_ += ',' + std::to_string(p.id);
     put(line_, p.x);
@@ -83,7 +84,7 @@ void RunWriter::on_step(const StepView& view) {
     line_ += '\n';
     trajectory_ << line_;
   }
-  for (const ContactSample& c : view.contacts) {
+  for (const ContactSample& c : contacts_on_ ? view.contacts : std::span<const ContactSample>{}) {
     head(line_);
     line_ += ',' + std::to_string(c.i) + ',' + std::to_string(c.j);
     put(line_, c.overlap);

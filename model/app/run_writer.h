@@ -37,7 +37,8 @@ struct CodeProvenance {
 
 class RunWriter : public StepObserver {
  public:
-  RunWriter(std::filesystem::path dir, long every, bool energy);
+  /// contacts / trajectory false: that file is not written (output.contacts, output.trajectory).
+  RunWriter(std::filesystem::path dir, long every, bool energy, bool contacts = true, bool trajectory = true);
   void on_step(const StepView& view) override;
   /// Writes summary.json and renames every file into place.
   void finish(const Case& c, const RunResult& result, double wall_seconds, const CodeProvenance* code = nullptr);
@@ -49,6 +50,8 @@ class RunWriter : public StepObserver {
   std::filesystem::path dir_;
   long every_;
   bool energy_on_;
+  bool contacts_on_;
+  bool trajectory_on_;
   std::ofstream trajectory_, energy_file_, contacts_;
   EnergySummary energy_;
   bool have_e0_ = false;

@@ -17,7 +17,7 @@ namespace {
 // ---- the schema: which keys each section allows -------------------------------
 
 const std::vector<std::string> kTopKeys = {"name",  "description", "time",      "gravity", "materials",
-                                           "contact", "particles", "walls", "output", "oracles"};
+                                           "contact", "particles", "walls", "output", "oracles", "neighbor"};
 const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
 const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
 const std::vector<std::string> kContactKeys = {"normal",      "damping",    "damping_coefficient", "tangential",
@@ -25,7 +25,8 @@ const std::vector<std::string> kContactKeys = {"normal",      "damping",    "dam
                                                "kt_over_kn",  "kt",         "tangential_damping_ratio", "limit_force"};
 const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
 const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material"};
-const std::vector<std::string> kOutputKeys = {"every", "energy"};
+const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory"};
+const std::vector<std::string> kNeighborKeys = {"skin"};
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -47,6 +48,7 @@ std::optional<std::vector<std::string>> allowed_keys(const std::vector<std::stri
     if (top == "time") return kTimeKeys;
     if (top == "contact") return kContactKeys;
     if (top == "output") return kOutputKeys;
+    if (top == "neighbor") return kNeighborKeys;
     if (top == "materials" || top == "oracles") return std::nullopt;
     return std::vector<std::string>{};
   }
@@ -368,6 +370,15 @@ void read_output(const Reader& rd, const YAML::Node& root, Case& c) {
   rd.check_keys(o, "output", kOutputKeys);
   if (!Reader::is_null(o["every"])) c.output_every = rd.integer(o["every"], "output.every", 1);
   c.output_energy = rd.boolean(o, "output", "energy", true);
+  c.output_contacts = rd.boolean(o, "output", "contacts", true);
+  c.output_trajectory = rd.boolean(o, "output", "trajectory", true);
+}
+
+void read_neighbor(const Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node n = root["neighbor"];
+  if (Reader::is_null(n)) return;
+  rd.check_keys(n, "neighbor", kNeighborKeys);
+  c.skin = rd.optional_number(n, "neighbor", "skin", kPositive);
 }
 
 void check_initial_overlaps(const Reader& rd, const Case& c) {
@@ -428,6 +439,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   read_particles(rd, root, c);
   read_walls(rd, root, c);
   read_output(rd, root, c);
+  read_neighbor(rd, root, c);
   check_initial_overlaps(rd, c);
   c.as_run = root;
   return c;

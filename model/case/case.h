@@ -14,6 +14,9 @@
 
 namespace demv {
 
+/// Default Verlet skin of the neighbour list: this fraction of the largest particle diameter.
+inline constexpr double kDefaultSkinFraction = 0.1;
+
 /// Largest initial overlap a case may have, as a fraction of the smaller radius.
 inline constexpr double kMaxInitialOverlapFraction = 0.01;
 
@@ -64,6 +67,9 @@ struct Case {
   std::vector<CaseWall> walls;
   long output_every = 1;
   bool output_energy = true;
+  bool output_contacts = true;    // contacts.csv
+  bool output_trajectory = true;  // trajectory.csv
+  std::optional<double> skin;     // neighbor.skin, m; absent: kDefaultSkinFraction of the largest diameter
   YAML::Node as_run;  // the case after --set overrides
 
   int material_index(const std::string& name) const;

@@ -1,6 +1,8 @@
 // case_to_scene.cpp — resolves a case's physical parameters per material pair.
 #include "case_to_scene.h"
 
+#include <algorithm>
+
 namespace demv {
 
 namespace {
@@ -43,6 +45,9 @@ Scene make_scene(const Case& c) {
   s.steps = c.steps;
   s.gravity = c.gravity;
   s.mu = c.contact.friction;
+  double max_radius = 0.0;
+  for (const CaseParticle& cp : c.particles) max_radius = std::max(max_radius, cp.radius);
+  s.skin = c.skin.value_or(kDefaultSkinFraction * 2.0 * max_radius);
   s.material_count = static_cast<int>(c.materials.size());
   for (const CaseMaterial& a : c.materials)
     for (const CaseMaterial& b : c.materials) s.pair_parameters.push_back(pair_parameters(c, a.material, b.material));

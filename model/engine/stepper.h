@@ -27,6 +27,7 @@
 #include "../kernel/tangential_stiffness.h"
 #include "../kernel/tangential_slot.h"
 #include "contact_book.h"
+#include "neighbor_list.h"
 #include "features.h"
 #include "observer.h"
 #include "scene.h"
@@ -41,7 +42,7 @@ class Stepper {
   static constexpr bool kUseGravity = has(F, kGravity);
 
  public:
-  Stepper(Scene& scene, const T& model) : s_(scene), model_(model), book_(scene) {}
+  Stepper(Scene& scene, const T& model) : s_(scene), model_(model), book_(scene), neighbors_(scene.skin) {}
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
@@ -89,18 +90,15 @@ class Stepper {
       p.t.setZero();
     }
     auto& ps = s_.particles;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      for (std::size_t j = i + 1; j < ps.size(); ++j) {
-        const ContactFrame frame = sphere_sphere_frame(ps[i].x, ps[j].x, ps[i].radius, ps[j].radius);
-        if (frame.overlap > 0.0) interact(i, static_cast<long>(j), frame, update_history, time);
-      }
+    neighbors_.update(s_);
+    for (const auto& [i, j] : neighbors_.pairs()) {
+      const ContactFrame frame = sphere_sphere_frame(ps[i].x, ps[j].x, ps[i].radius, ps[j].radius);
+      if (frame.overlap > 0.0) interact(i, static_cast<long>(j), frame, update_history, time);
     }
     if constexpr (kUseWalls) {
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        for (std::size_t w = 0; w < s_.walls.size(); ++w) {
-          const ContactFrame frame = sphere_plane_frame(ps[i].x, ps[i].radius, s_.walls[w].point, s_.walls[w].normal);
-          if (frame.overlap > 0.0) interact(i, -static_cast<long>(w) - 1, frame, update_history, time);
-        }
+      for (const auto& [i, w] : neighbors_.wall_pairs()) {
+        const ContactFrame frame = sphere_plane_frame(ps[i].x, ps[i].radius, s_.walls[w].point, s_.walls[w].normal);
+        if (frame.overlap > 0.0) interact(i, -static_cast<long>(w) - 1, frame, update_history, time);
       }
     }
     book_.end_broken(time);
@@ -161,6 +159,7 @@ class Stepper {
   Scene& s_;
   T model_;
   ContactBook<T::history_size, F> book_;
+  NeighborList neighbors_;
 };
 
 }  // namespace demv

@@ -10,6 +10,7 @@ set(DEMV_UNIT_TESTS
   test_stock_ledger
   test_bad_input
   test_run_outputs
+  test_neighbor_list
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

@@ -84,3 +84,20 @@ TEST(DemvRun, EnergyOffCompilesTheLedgerOut) {
 }
 
 }  // namespace
+
+namespace {
+
+// output.contacts / output.trajectory: false leaves that file out, the others whole.
+TEST(RunOutputs, ContactsAndTrajectoryCanBeSwitchedOff) {
+  const fs::path dir = fresh_dir("switches");
+  ASSERT_EQ(demv("run " + kCase + " --set output.contacts=false --set output.trajectory=false --out " + dir.string()),
+            0);
+  EXPECT_FALSE(fs::exists(dir / "contacts.csv"));
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
+  EXPECT_FALSE(fs::exists(dir / ".contacts.csv.partial"));
+  EXPECT_TRUE(fs::exists(dir / "energy.csv"));
+  EXPECT_NE(read(dir / "summary.json").find("\"energy\":{"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
