@@ -36,6 +36,7 @@ add_library(demv_core STATIC
   model/engine/instantiate_none.cpp
   model/case/case.cpp
   model/case/case_to_scene.cpp
+  model/case/particles_csv.cpp
   model/app/json_writer.cpp
   model/app/run_writer.cpp
   model/app/run_case.cpp

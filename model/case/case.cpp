@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -10,14 +11,18 @@
 #include <sstream>
 
 #include "case_error.h"
+#include "particles_csv.h"
+#include "../engine/neighbor_list.h"
 
 namespace demv {
+
+namespace fs = std::filesystem;
 namespace {
 
 // ---- the schema: which keys each section allows -------------------------------
 
 const std::vector<std::string> kTopKeys = {"name",  "description", "time",      "gravity", "materials",
-                                           "contact", "particles", "walls", "output", "oracles", "neighbor"};
+                                           "contact", "particles", "particles_file", "walls", "output", "oracles", "neighbor"};
 const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
 const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
 const std::vector<std::string> kContactKeys = {"normal",      "damping",    "damping_coefficient", "tangential",
@@ -322,10 +327,27 @@ void read_contact(const Reader& rd, const YAML::Node& root, Case& c) {
   if (k.normal == NormalLaw::hertz && k.kn) rd.fail("contact.kn", "only for normal 'hooke'; hertz takes E* from the materials");
 }
 
+/// particles_file: NAME.csv, relative to the case file (particles_csv.h).
+void read_particles_file(const Reader& rd, const YAML::Node& root, Case& c) {
+  if (!Reader::is_null(root["particles"])) rd.fail("particles_file", "give either particles or particles_file, not both");
+  const std::string name = rd.text(root, "", "particles_file", true);
+  const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : fs::path(c.file).parent_path() / name;
+  c.particles = read_particles_csv(path.string());
+  std::set<int> ids;
+  for (const CaseParticle& p : c.particles) {
+    if (!ids.insert(p.id).second)
+      throw CaseError(path.string(), "column id", "duplicate particle id " + std::to_string(p.id));
+    if (c.material_index(p.material) < 0)
+      throw CaseError(path.string(), "column material", "particle " + std::to_string(p.id) + ": unknown material '" +
+                                                            p.material + "'");
+  }
+}
+
 void read_particles(const Reader& rd, const YAML::Node& root, Case& c) {
+  if (!Reader::is_null(root["particles_file"])) return read_particles_file(rd, root, c);
   const YAML::Node ps = root["particles"];
   if (Reader::is_null(ps) || !ps.IsSequence() || ps.size() == 0)
-    rd.fail("particles", "missing required field (a list of at least one particle)");
+    rd.fail("particles", "missing required field (a list of at least one particle, or particles_file: NAME.csv)");
   std::set<int> ids;
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const std::string w = "particles." + std::to_string(k);
@@ -382,9 +404,22 @@ void read_neighbor(const Reader& rd, const YAML::Node& root, Case& c) {
 }
 
 void check_initial_overlaps(const Reader& rd, const Case& c) {
+  // candidates closer than R_i + R_j (a neighbour list with a vanishing skin), in the order of the pairs
+  Scene s;
+  for (const CaseParticle& cp : c.particles) {
+    Particle p;
+    p.radius = cp.radius;
+    p.x = cp.position;
+    s.particles.push_back(p);
+  }
+  NeighborList touching(std::numeric_limits<double>::min());
+  touching.update(s);
+  std::size_t next = 0;
+  const auto& pairs = touching.pairs();
   for (std::size_t a = 0; a < c.particles.size(); ++a) {
     const CaseParticle& p = c.particles[a];
-    for (std::size_t b = a + 1; b < c.particles.size(); ++b) {
+    for (; next < pairs.size() && pairs[next].first == a; ++next) {
+      const std::size_t b = pairs[next].second;
       const CaseParticle& q = c.particles[b];
       const double overlap = p.radius + q.radius - (p.position - q.position).norm();
       const double limit = kMaxInitialOverlapFraction * std::min(p.radius, q.radius);

@@ -11,6 +11,7 @@ set(DEMV_UNIT_TESTS
   test_bad_input
   test_run_outputs
   test_neighbor_list
+  test_particles_file
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

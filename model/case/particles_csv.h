@@ -1,0 +1,18 @@
+// particles_csv.h — the particles of a case from a CSV file (`particles_file`).
+//
+// Header: id,material,radius,x,y,z with, optionally, vx,vy,vz,wx,wy,wz (in any
+// order; unknown columns are refused). One particle a line; numbers in SI units.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "case.h"
+
+namespace demv {
+
+/// Reads `path`; every error is a CaseError naming the file, the line and the
+/// column, and what would have been valid.
+std::vector<CaseParticle> read_particles_csv(const std::string& path);
+
+}  // namespace demv
