@@ -262,6 +262,9 @@ def _ratio(p) -> Optional[float]:
 def check_offered(code, case, keywords):
     """The code's keyword of the case's tangential model; a HarnessError when the model registry says the
     code does not offer it with the case's normal law (or the mapping has no keyword for it)."""
+    if isinstance(case.case, dict) and case.case.get("domain") is not None:
+        raise HarnessError(f"the {code} adapter does not map a domain (box, periodic axes): the case sets "
+                           "domain; run it with --code native")
     pair = case.pair(0, 0)
     normal = pair.normal
     why = registry.offer_problem(code, case.tangential, pair)

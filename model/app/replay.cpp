@@ -190,6 +190,9 @@ std::string format_number(double v) {
 
 ReplayRun replay_case(const Case& c, ReferenceCode code, const fs::path& steps_file, const fs::path& out_dir,
                       double wall_seconds, const std::string& code_version) {
+  if (c.domain)
+    throw std::runtime_error(c.file + ": field 'domain': the reference adapters do not map a domain (box, periodic "
+                             "axes) to LIGGGHTS or LAMMPS; run the case with --code native");
   Scene scene = make_scene(c);
   const unsigned features = required_features(scene, c.contact.model, c.output_energy);
   StepsReader reader(steps_file);

@@ -155,6 +155,7 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
   if (has(result.features, kRotation)) j.string("rotation");
   if (has(result.features, kWalls)) j.string("walls");
   if (has(result.features, kGravity)) j.string("gravity");
+  if (has(result.features, kPeriodic)) j.string("periodic");
   j.end_array();
   j.end_object();
   j.key("dt");

@@ -22,7 +22,8 @@ namespace {
 // ---- the schema: which keys each section allows -------------------------------
 
 const std::vector<std::string> kTopKeys = {"name",  "description", "time",      "gravity", "materials",
-                                           "contact", "particles", "particles_file", "walls", "output", "oracles", "neighbor"};
+                                           "contact", "particles", "particles_file", "walls", "output", "oracles", "neighbor",
+                                           "domain"};
 const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
 const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
 const std::vector<std::string> kContactKeys = {"normal",      "damping",    "damping_coefficient", "tangential",
@@ -32,6 +33,7 @@ const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "pos
 const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material"};
 const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory"};
 const std::vector<std::string> kNeighborKeys = {"skin"};
+const std::vector<std::string> kDomainKeys = {"lo", "hi", "periodic"};
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -54,6 +56,7 @@ std::optional<std::vector<std::string>> allowed_keys(const std::vector<std::stri
     if (top == "contact") return kContactKeys;
     if (top == "output") return kOutputKeys;
     if (top == "neighbor") return kNeighborKeys;
+    if (top == "domain") return kDomainKeys;
     if (top == "materials" || top == "oracles") return std::nullopt;
     return std::vector<std::string>{};
   }
@@ -403,6 +406,53 @@ void read_neighbor(const Reader& rd, const YAML::Node& root, Case& c) {
   c.skin = rd.optional_number(n, "neighbor", "skin", kPositive);
 }
 
+/// domain: {lo, hi, periodic}: the box, its periodic axes; particles start inside it.
+void read_domain(const Reader& rd, const YAML::Node& root, Case& c) {
+  const YAML::Node n = root["domain"];
+  if (Reader::is_null(n)) return;
+  rd.check_keys(n, "domain", kDomainKeys);
+  CaseDomain d;
+  d.lo = rd.vector3(n, "domain", "lo", true);
+  d.hi = rd.vector3(n, "domain", "hi", true);
+  const YAML::Node p = n["periodic"];
+  if (!Reader::is_null(p)) {
+    if (!p.IsSequence() || p.size() != 3) rd.fail("domain.periodic", "must be three of true/false, one per axis");
+    for (std::size_t k = 0; k < 3; ++k) {
+      try {
+        d.periodic[k] = p[k].as<bool>();
+      } catch (const YAML::Exception&) {
+        rd.fail("domain.periodic." + std::to_string(k), "must be true or false");
+      }
+    }
+  }
+  double max_radius = 0.0;
+  for (const CaseParticle& q : c.particles) max_radius = std::max(max_radius, q.radius);
+  const double skin = c.skin.value_or(kDefaultSkinFraction * 2.0 * max_radius);
+  const char* axis[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    if (!(d.hi[k] > d.lo[k]))
+      rd.fail("domain.hi", std::string("must exceed domain.lo along ") + axis[k] + " (a box of positive size)");
+    const double reach = 2.0 * max_radius + skin;
+    if (d.periodic[k] && !(d.hi[k] - d.lo[k] > 2.0 * reach)) {
+      std::ostringstream o;
+      o << "periodic along " << axis[k] << ": the length " << d.hi[k] - d.lo[k]
+        << " m must exceed twice the contact reach 2 R_max + skin = " << reach << " m (nearest-image contacts)";
+      rd.fail("domain.periodic", o.str());
+    }
+    if (d.periodic[k] && c.gravity[k] != 0.0)
+      rd.fail("domain.periodic", std::string("gravity along the periodic axis ") + axis[k] +
+                                     " has no potential energy to book (valid: gravity normal to periodic axes)");
+  }
+  for (std::size_t a = 0; a < c.particles.size(); ++a) {
+    const Vec3& x = c.particles[a].position;
+    for (int k = 0; k < 3; ++k)
+      if (x[k] < d.lo[k] || x[k] > d.hi[k])
+        rd.fail("particles." + std::to_string(a) + ".position",
+                "particle " + std::to_string(c.particles[a].id) + " starts outside the domain along " + axis[k]);
+  }
+  c.domain = d;
+}
+
 void check_initial_overlaps(const Reader& rd, const Case& c) {
   // candidates closer than R_i + R_j (a neighbour list with a vanishing skin), in the order of the pairs
   Scene s;
@@ -475,6 +525,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   read_walls(rd, root, c);
   read_output(rd, root, c);
   read_neighbor(rd, root, c);
+  read_domain(rd, root, c);
   check_initial_overlaps(rd, c);
   c.as_run = root;
   return c;

@@ -1,6 +1,7 @@
 // case.h — one collision setup as read from a case file (cases/README.md).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,12 @@ struct CaseWall {
   std::string material;
 };
 
+struct CaseDomain {
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+  std::array<bool, 3> periodic{false, false, false};
+};
+
 struct Case {
   std::string file;
   std::string name;
@@ -69,6 +76,7 @@ struct Case {
   bool output_energy = true;
   bool output_contacts = true;    // contacts.csv
   bool output_trajectory = true;  // trajectory.csv
+  std::optional<CaseDomain> domain;  // absent: unbounded
   std::optional<double> skin;     // neighbor.skin, m; absent: kDefaultSkinFraction of the largest diameter
   YAML::Node as_run;  // the case after --set overrides
 

@@ -48,6 +48,12 @@ Scene make_scene(const Case& c) {
   double max_radius = 0.0;
   for (const CaseParticle& cp : c.particles) max_radius = std::max(max_radius, cp.radius);
   s.skin = c.skin.value_or(kDefaultSkinFraction * 2.0 * max_radius);
+  if (c.domain) {
+    s.domain.bounded = true;
+    s.domain.lo = c.domain->lo;
+    s.domain.hi = c.domain->hi;
+    s.domain.periodic = c.domain->periodic;
+  }
   s.material_count = static_cast<int>(c.materials.size());
   for (const CaseMaterial& a : c.materials)
     for (const CaseMaterial& b : c.materials) s.pair_parameters.push_back(pair_parameters(c, a.material, b.material));

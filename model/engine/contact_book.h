@@ -231,7 +231,9 @@ class ContactBook {
       return pi.radius - (xi - w.point).dot(w.normal);
     }
     const Particle& pj = s_.particles[static_cast<std::size_t>(j)];
-    return pi.radius + pj.radius - (xi - (pj.x - back * s_.dt * pj.v)).norm();
+    Vec3 d = xi - (pj.x - back * s_.dt * pj.v);
+    if constexpr (has(F, kPeriodic)) d = s_.domain.nearest(d);
+    return pi.radius + pj.radius - d.norm();
   }
 
   /// Time at which the overlap crossed zero between the previous step and this one.

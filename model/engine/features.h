@@ -2,7 +2,7 @@
 //
 // One stepper instantiation per (tangential model, feature set); a scene runs
 // the one that matches it, so what it does not use is compiled out: the energy
-// ledger, rotation, walls, gravity; the tangential history is the tangential
+// ledger, rotation, walls, gravity, periodic boundaries; the tangential history is the tangential
 // model's own (`NoTangential` has none).
 #pragma once
 
@@ -13,9 +13,10 @@ enum Feature : unsigned {
   kRotation = 1u << 1,
   kWalls = 1u << 2,
   kGravity = 1u << 3,
+  kPeriodic = 1u << 4,  // nearest-image differences and wrapping (domain.h)
 };
 
-inline constexpr unsigned kFeatureCount = 4;
+inline constexpr unsigned kFeatureCount = 5;
 inline constexpr unsigned kAllFeatures = (1u << kFeatureCount) - 1u;
 
 constexpr bool has(unsigned features, Feature f) { return (features & f) != 0u; }

@@ -7,6 +7,7 @@
 // (the list is rebuilt as soon as one particle has moved more than half the
 // skin since the last build). Cells have the edge max(2 R) + skin, so the pairs
 // of a particle are in its own cell and the 26 around it.
+// Along a periodic axis (domain.h) the cells wrap and distances are nearest-image.
 // Candidates are kept sorted (i < j, then by i and j), so the contact loop visits
 // the pairs in the same order as a loop over all pairs would: results do not
 // depend on whether or when the list was rebuilt.
@@ -47,7 +48,7 @@ class NeighborList {
   bool moved_beyond_half_skin(const Scene& s) const {
     const double limit2 = 0.25 * skin_ * skin_;
     for (std::size_t i = 0; i < s.particles.size(); ++i)
-      if ((s.particles[i].x - x_built_[i]).squaredNorm() > limit2) return true;
+      if (s.domain.nearest(s.particles[i].x - x_built_[i]).squaredNorm() > limit2) return true;
     return false;
   }
 
@@ -68,10 +69,27 @@ class NeighborList {
       max_diameter = std::max(max_diameter, 2.0 * ps[i].radius);
     }
     const double edge = max_diameter + skin_;
+    const Domain& dom = s.domain;
+    std::array<std::int64_t, 3> cells_along{0, 0, 0};  // periodic axes: the number of cells (they wrap)
+    bool few_cells = false;                              // fewer than 3 along a periodic axis: a cell repeats
+    for (int d = 0; d < 3; ++d) {
+      if (!dom.periodic[d]) continue;
+      cells_along[d] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(dom.length(d) / edge)));
+      few_cells = few_cells || cells_along[d] < 3;
+    }
+    auto cell_index = [&](double x, int d) {
+      if (!dom.periodic[d]) return static_cast<std::int64_t>(std::floor(x / edge));
+      const double cell = dom.length(d) / static_cast<double>(cells_along[d]);
+      const auto c = static_cast<std::int64_t>(std::floor((x - dom.lo[d]) / cell));
+      return ((c % cells_along[d]) + cells_along[d]) % cells_along[d];
+    };
+    auto wrap_cell = [&](std::int64_t c, int d) {
+      return dom.periodic[d] ? ((c % cells_along[d]) + cells_along[d]) % cells_along[d] : c;
+    };
     cells_.clear();
     std::vector<std::array<std::int64_t, 3>> cell_of(ps.size());
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      for (int d = 0; d < 3; ++d) cell_of[i][d] = static_cast<std::int64_t>(std::floor(ps[i].x[d] / edge));
+      for (int d = 0; d < 3; ++d) cell_of[i][d] = cell_index(ps[i].x[d], d);
       cells_[cell_key(cell_of[i][0], cell_of[i][1], cell_of[i][2])].push_back(i);
     }
     pairs_.clear();
@@ -79,16 +97,18 @@ class NeighborList {
       for (std::int64_t dx = -1; dx <= 1; ++dx)
         for (std::int64_t dy = -1; dy <= 1; ++dy)
           for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const auto it = cells_.find(cell_key(cell_of[i][0] + dx, cell_of[i][1] + dy, cell_of[i][2] + dz));
+            const auto it = cells_.find(cell_key(wrap_cell(cell_of[i][0] + dx, 0), wrap_cell(cell_of[i][1] + dy, 1),
+                                                 wrap_cell(cell_of[i][2] + dz, 2)));
             if (it == cells_.end()) continue;
             for (const std::size_t j : it->second) {
               if (j <= i) continue;
               const double reach = ps[i].radius + ps[j].radius + skin_;
-              if ((ps[i].x - ps[j].x).squaredNorm() < reach * reach) pairs_.emplace_back(i, j);
+              if (dom.nearest(ps[i].x - ps[j].x).squaredNorm() < reach * reach) pairs_.emplace_back(i, j);
             }
           }
     }
     std::sort(pairs_.begin(), pairs_.end());
+    if (few_cells) pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
     wall_pairs_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i)
       for (std::size_t w = 0; w < s.walls.size(); ++w)

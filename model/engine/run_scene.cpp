@@ -10,6 +10,7 @@ unsigned required_features(const Scene& scene, const ModelChoice& model, bool le
   if (spin) f |= kRotation;
   if (!scene.walls.empty()) f |= kWalls;
   if (!scene.gravity.isZero(0.0)) f |= kGravity;
+  if (scene.domain.any_periodic()) f |= kPeriodic;
   return f;
 }
 

@@ -10,6 +10,7 @@
 
 #include "../kernel/materials.h"
 #include "../kernel/tangential_stiffness.h"
+#include "domain.h"
 #include "../kernel/vec3.h"
 
 namespace demv {
@@ -40,7 +41,8 @@ struct Scene {
   double dt = 0.0;
   long steps = 0;
   double mu = 0.0;
-  double skin = 0.0;  // Verlet skin of the neighbour list, m (neighbor_list.h)
+  double skin = 0.0;
+  Domain domain;  // unbounded unless the case gives one  // Verlet skin of the neighbour list, m (neighbor_list.h)
   int material_count = 0;
   /// both slots' parameters by material pair, row-major material_count^2
   std::vector<PairParameters> pair_parameters;

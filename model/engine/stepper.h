@@ -21,6 +21,8 @@
 
 #include <cmath>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
@@ -40,6 +42,7 @@ class Stepper {
   static constexpr bool kUseRotation = has(F, kRotation);
   static constexpr bool kUseWalls = has(F, kWalls);
   static constexpr bool kUseGravity = has(F, kGravity);
+  static constexpr bool kUsePeriodic = has(F, kPeriodic);
 
  public:
   Stepper(Scene& scene, const T& model) : s_(scene), model_(model), book_(scene), neighbors_(scene.skin) {}
@@ -54,6 +57,7 @@ class Stepper {
     book_.publish(observer, 0);
     for (long step = 1; step <= s_.steps; ++step) {
       initial_integrate();
+      keep_in_domain(step);
       compute_forces(/*update_history=*/true, static_cast<double>(step) * dt);
       final_integrate();
       if constexpr (kUseLedger) {
@@ -75,6 +79,19 @@ class Stepper {
     }
   }
 
+  /// Periodic axes: back into the box; bounded axes: leaving is an error.
+  void keep_in_domain(long step) {
+    if (!s_.domain.bounded) return;
+    for (Particle& p : s_.particles) {
+      if constexpr (kUsePeriodic) s_.domain.wrap(p.x);
+      if (const int k = s_.domain.outside(p.x); k >= 0)
+        throw std::runtime_error("particle " + std::to_string(p.id) + " left the domain through its " +
+                                 std::string(p.x[k] < s_.domain.lo[k] ? "lower" : "upper") + " " +
+                                 std::string(1, static_cast<char>('x' + k)) + " face at step " + std::to_string(step) +
+                                 " (t = " + std::to_string(static_cast<double>(step) * s_.dt) + " s)");
+    }
+  }
+
   void final_integrate() {
     const double dtf = 0.5 * s_.dt;
     for (Particle& p : s_.particles) {
@@ -92,7 +109,8 @@ class Stepper {
     auto& ps = s_.particles;
     neighbors_.update(s_);
     for (const auto& [i, j] : neighbors_.pairs()) {
-      const ContactFrame frame = sphere_sphere_frame(ps[i].x, ps[j].x, ps[i].radius, ps[j].radius);
+      const Vec3 xj = kUsePeriodic ? Vec3(ps[i].x - s_.domain.nearest(ps[i].x - ps[j].x)) : ps[j].x;
+      const ContactFrame frame = sphere_sphere_frame(ps[i].x, xj, ps[i].radius, ps[j].radius);
       if (frame.overlap > 0.0) interact(i, static_cast<long>(j), frame, update_history, time);
     }
     if constexpr (kUseWalls) {

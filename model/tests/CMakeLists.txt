@@ -12,6 +12,7 @@ set(DEMV_UNIT_TESTS
   test_run_outputs
   test_neighbor_list
   test_particles_file
+  test_domain
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

@@ -1,0 +1,52 @@
+// domain.h — the box of a scene: unbounded, bounded, or periodic along some axes.
+//
+// Along a periodic axis of length L, a difference of positions is taken as the
+// nearest image, d_k - L round(d_k / L) (valid while the contact reach
+// 2 R_max + skin is below L / 2, which the case reader checks), and a particle
+// leaving through one face re-enters through the other. Along a bounded axis a
+// particle leaving the box is an error (the engine names it and the step).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "../kernel/vec3.h"
+
+namespace demv {
+
+struct Domain {
+  bool bounded = false;  // false: unbounded (no box at all)
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+  std::array<bool, 3> periodic{false, false, false};
+
+  bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
+  double length(int k) const { return hi[k] - lo[k]; }
+
+  /// d reduced to its nearest periodic image.
+  Vec3 nearest(Vec3 d) const {
+    for (int k = 0; k < 3; ++k)
+      if (periodic[k]) d[k] -= length(k) * std::nearbyint(d[k] / length(k));
+    return d;
+  }
+
+  /// x brought back into [lo, hi) along the periodic axes.
+  void wrap(Vec3& x) const {
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic[k]) continue;
+      const double L = length(k);
+      if (x[k] < lo[k] || x[k] >= hi[k]) x[k] -= L * std::floor((x[k] - lo[k]) / L);
+      if (x[k] >= hi[k]) x[k] = lo[k];  // round-off at the upper face
+    }
+  }
+
+  /// The bounded axis along which x is outside the box, or -1.
+  int outside(const Vec3& x) const {
+    if (!bounded) return -1;
+    for (int k = 0; k < 3; ++k)
+      if (!periodic[k] && (x[k] < lo[k] || x[k] > hi[k])) return k;
+    return -1;
+  }
+};
+
+}  // namespace demv
