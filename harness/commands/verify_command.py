@@ -11,8 +11,10 @@ from harness.verification.case import run_case
 
 def register(sub):
     p = sub.add_parser("verify", help="check one case against its oracles and baseline")
-    p.add_argument("case", type=Path)
-    p.add_argument("--out", type=Path, help="keep the runs here")
+    p.add_argument("case", type=Path, help="the case file (CASE.yaml)")
+    p.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder, removed)")
+    p.add_argument("--no-baseline", action="store_true",
+                   help="check the oracles only, not the stored baseline (what the oracles catch on their own)")
     p.set_defaults(func=run)
 
 
@@ -27,7 +29,7 @@ def report(result, stream=sys.stdout):
 
 def run(args):
     with tempfile.TemporaryDirectory(prefix="demv_verify_") as tmp:
-        result = run_case(args.case, args.out or Path(tmp))
+        result = run_case(args.case, args.out or Path(tmp), with_baseline=not args.no_baseline)
         ok_runs = len(result.runs) - len(result.run_errors)
         print(f"{args.case.name}: {ok_runs} runs, {len(result.checks)} oracle checks, "
               f"{len(result.numbers)} verified numbers")
