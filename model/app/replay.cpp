@@ -175,8 +175,9 @@ ReplayRun dispatch(Scene& scene, const T& model, ReferenceCode code, unsigned fe
 template <class T>
 ReplayRun replay_model(Scene& scene, const T& model, ReferenceCode code, unsigned features, StepsReader& reader,
                        const StepsHeader& h, RunWriter& writer, long steps) {
+  // a replayed case has no domain (replay_case refuses one): no periodic instantiations
   return dispatch(scene, model, code, features, reader, h, writer, steps,
-                  std::make_integer_sequence<unsigned, kAllFeatures + 1>{});
+                  std::make_integer_sequence<unsigned, kPeriodic>{});
 }
 
 std::string format_number(double v) {
