@@ -162,12 +162,23 @@ ReplayRun replay_with(Scene& scene, const T& model, ReferenceCode code, StepsRea
   return out;
 }
 
+template <class T, unsigned F>
+bool replay_if(unsigned features, Scene& scene, const T& model, ReferenceCode code, StepsReader& reader,
+               const StepsHeader& h, RunWriter& writer, long steps, ReplayRun& out) {
+  if constexpr (feature_set_needed<T>(F)) {
+    if (features == F) {
+      out = replay_with<T, F>(scene, model, code, reader, h, writer, steps);
+      return true;
+    }
+  }
+  return false;
+}
+
 template <class T, unsigned... Fs>
 ReplayRun dispatch(Scene& scene, const T& model, ReferenceCode code, unsigned features, StepsReader& reader,
                    const StepsHeader& h, RunWriter& writer, long steps, std::integer_sequence<unsigned, Fs...>) {
   ReplayRun out;
-  const bool found =
-      ((features == Fs ? (out = replay_with<T, Fs>(scene, model, code, reader, h, writer, steps), true) : false) || ...);
+  const bool found = (replay_if<T, Fs>(features, scene, model, code, reader, h, writer, steps, out) || ...);
   if (!found) throw std::logic_error("no replay instantiation for this feature set");
   return out;
 }

@@ -21,4 +21,12 @@ inline constexpr unsigned kAllFeatures = (1u << kFeatureCount) - 1u;
 
 constexpr bool has(unsigned features, Feature f) { return (features & f) != 0u; }
 
+/// Feature sets a scene can need with tangential model T: a tangential force
+/// always turns the particles (required_features), so only a model without
+/// history (`none`) has sets without rotation; the others are not instantiated.
+template <class T>
+constexpr bool feature_set_needed(unsigned f) {
+  return T::history_size == 0 || has(f, kRotation);
+}
+
 }  // namespace demv

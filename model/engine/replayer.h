@@ -289,16 +289,7 @@ class Replayer {
                             std::max({c.force.norm(), std::fabs(nr.f_total), 1e-300});
     checks_.max_normal_mismatch = std::max(checks_.max_normal_mismatch, mismatch);
 
-    TangentialInput tin;
-    tin.n = c.frame.n;
-    tin.vt = cv.vt;
-    tin.dt = s_.dt;
-    tin.kt = ts.kt;
-    tin.a = nr.a();
-    tin.gamma_t = ts.gamma_t;
-    tin.fn = nr.f_total;
-    tin.mu = s_.mu;
-    tin.update_history = update;
+    const TangentialInput tin = tangential_input(c.frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update);
     std::array<double, T::history_size> carried = rec.history;  // the code's history, as the replica holds it
     TangentialOutput to = model_.evaluate(std::span<double, T::history_size>(rec.history), tin);
 

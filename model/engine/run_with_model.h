@@ -9,11 +9,22 @@
 
 namespace demv {
 
+template <class T, unsigned F>
+bool run_if(unsigned features, Scene& scene, const T& model, StepObserver& observer, RunResult& result) {
+  if constexpr (feature_set_needed<T>(F)) {
+    if (features == F) {
+      result = Stepper<T, F>(scene, model).run(observer);
+      return true;
+    }
+  }
+  return false;
+}
+
 template <class T, unsigned... Fs>
 RunResult dispatch_features(Scene& scene, const T& model, unsigned features, StepObserver& observer,
                             std::integer_sequence<unsigned, Fs...>) {
   RunResult result;
-  const bool found = ((features == Fs ? (result = Stepper<T, Fs>(scene, model).run(observer), true) : false) || ...);
+  const bool found = (run_if<T, Fs>(features, scene, model, observer, result) || ...);
   if (!found) throw std::logic_error("no stepper instantiation for this feature set");
   return result;
 }

@@ -146,7 +146,8 @@ class Stepper {
     const NormalResult nr = pp.normal.evaluate(frame.overlap, r_eff, m_eff, cv.vn);
     const TangentialStiffness ts = model_.stiffness(pp.normal, nr, pp.tangential);
     const TangentialOutput to =
-        model_.evaluate(std::span<double, T::history_size>(rec.history), tangential_input(frame, cv, nr, ts, update_history));
+        model_.evaluate(std::span<double, T::history_size>(rec.history),
+                        tangential_input(frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update_history));
 
     const Vec3 force = nr.f_total * frame.n + to.force;
     pi.f += force;
@@ -157,21 +158,6 @@ class Stepper {
       if (!wall) pj->t -= arms.torque_j * tor;
     }
     book_.book(rec, i, j, frame, arms, nr, ts.kt, to, cv.vt, update_history);
-  }
-
-  TangentialInput tangential_input(const ContactFrame& frame, const ContactVelocity& cv, const NormalResult& nr,
-                                   const TangentialStiffness& ts, bool update_history) const {
-    TangentialInput tin;
-    tin.n = frame.n;
-    tin.vt = cv.vt;
-    tin.dt = s_.dt;
-    tin.kt = ts.kt;
-    tin.a = nr.a();
-    tin.gamma_t = ts.gamma_t;
-    tin.fn = nr.f_total;
-    tin.mu = s_.mu;
-    tin.update_history = update_history;
-    return tin;
   }
 
   Scene& s_;

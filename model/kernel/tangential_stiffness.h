@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "normal_force.h"
+#include "tangential_slot.h"
 
 namespace demv {
 
@@ -55,6 +56,23 @@ struct MindlinStiffness {
     return mindlin_stiffness(slot, nr, p);
   }
 };
+
+/// What the tangential model receives for one evaluation: the contact's normal
+/// and tangential velocity, the normal slot's result and the model's stiffness.
+inline TangentialInput tangential_input(const Vec3& n, const Vec3& vt, const NormalResult& nr,
+                                        const TangentialStiffness& ts, double dt, double mu, bool update_history) {
+  TangentialInput tin;
+  tin.n = n;
+  tin.vt = vt;
+  tin.dt = dt;
+  tin.kt = ts.kt;
+  tin.a = nr.a();
+  tin.gamma_t = ts.gamma_t;
+  tin.fn = nr.f_total;
+  tin.mu = mu;
+  tin.update_history = update_history;
+  return tin;
+}
 
 /// Per material pair: both slots' parameters.
 struct PairParameters {
