@@ -181,7 +181,7 @@ def _ballistic_wall(x, v, r, point, normal, gravity):
 
 def first_touches(case) -> List[Touch]:
     """Every pair that touches when moved ballistically, with its normal approach speed at touch.
-    `case` is a reference.resolved_case.ResolvedCase."""
+    `case` is a harness.core.resolved_case.ResolvedCase."""
     ps = case.particles
     out = []
     for a in range(len(ps)):
@@ -216,7 +216,7 @@ def first_touches(case) -> List[Touch]:
 
 def contact_limits(pair, r_eff, m_eff, v, tangential=True):
     """Contact time, peak stiffness and oscillator limits of one contact at impact speed v.
-    `pair` is a reference.resolved_case.PairParameters."""
+    `pair` is a harness.core.resolved_case.PairParameters; the law is the kernel's (`demv law`)."""
     if pair.normal == "hertz":
         delta = hertz_max_overlap(r_eff, m_eff, pair.youngs_eff, v)
         law = demv.normal_law(pair, [(delta, r_eff, m_eff, 0.0)])[0]
