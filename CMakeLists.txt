@@ -55,6 +55,12 @@ target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
 enable_testing()
 add_subdirectory(model/tests)
 
+# Kernel micro-benchmark (build/bin/bench_kernel), when Google Benchmark is installed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(model/bench)
+endif()
+
 # Python tests: the harness's (label `unit`) and the reference adapters' (label
 # `reference`: they run the reference codes).
 set(DEMV_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, pandas, matplotlib, yaml")

@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config git
-  libeigen3-dev libgtest-dev libgmock-dev libyaml-cpp-dev
+  libeigen3-dev libgtest-dev libgmock-dev libyaml-cpp-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
   lammps liblammps-dev python3-lammps
   liggghts libliggghts-dev

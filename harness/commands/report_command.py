@@ -7,12 +7,14 @@ with PNG figures beside them (the HTML works offline). A summary table first
 energy each loses without a mechanism), then per case: trajectories overlaid,
 the energy terms stacked, the residual over time, the tangential force against
 the friction limit, and the diff tables. Work-precision and stability sections
-are added from the sweep and stability outputs when they exist.
+are added from the sweep and stability outputs when they exist, a performance
+section from runs/bench/bench.csv (`harness bench`) when it exists.
 """
 import shutil
 from pathlib import Path
 
 from harness.analysis import stability, work_precision
+from harness.bench import tables as bench_tables
 from harness.core import models as registry
 from harness.core import paths
 from harness.execution.case_runs import print_progress
@@ -32,6 +34,7 @@ def register(sub):
     p.add_argument("--runs", type=Path, default=DEFAULT_RUNS, help="where the runs are kept")
     p.add_argument("--sweeps", type=Path, default=paths.REPO / "runs" / "sweep")
     p.add_argument("--stability", type=Path, default=paths.REPO / "runs" / "stability")
+    p.add_argument("--bench", type=Path, default=paths.REPO / "runs" / "bench")
     p.set_defaults(func=run)
 
 
@@ -110,7 +113,7 @@ def run(args):
 
 
 def _extra_sections(report, args, out):
-    """Work-precision and stability sections from their outputs, when present."""
+    """Work-precision, stability and performance sections from their outputs, when present."""
     if args.sweeps.exists() and any(args.sweeps.iterdir()):
         report.heading("Work-precision", 2)
         for d in sorted(p for p in args.sweeps.iterdir() if p.is_dir()):
@@ -129,3 +132,7 @@ def _extra_sections(report, args, out):
             dest.parent.mkdir(parents=True, exist_ok=True)
             shutil.copy(f, dest)
             report.image(dest.relative_to(out), Path(f).stem)
+    bench = bench_tables.report_section(args.bench)
+    if bench:
+        report.heading("Performance", 2)
+        report.markdown(bench)

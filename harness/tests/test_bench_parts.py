@@ -1,0 +1,206 @@
+"""harness bench's pure parts: the beds (conversion, tiling, lattice), the log parsing, the bench.csv columns."""
+import math
+import tempfile
+import unittest
+from pathlib import Path
+
+import numpy as np
+
+from harness.bench import beds, measure, tables
+from harness.commands import bench_command
+
+DATA = """LAMMPS data file via write_data, version 29 Sep 2021, timestep = 50000
+
+3 atoms
+1 atom types
+
+0 0.01 xlo xhi
+0 0.01 ylo yhi
+0 0.1 zlo zhi
+
+Atoms # sphere
+
+2 1 0.002 2500 0.003 0.004 0.001 0 0 0
+1 1 0.002 2500 0.0095 0.002 0.001 -1 0 0
+3 1 0.002 2500 0.005 0.0099 0.00299 0 1 0
+
+Velocities
+
+1 1e-3 0 0 0 0 5
+2 0 -2e-3 0 1 0 0
+3 0 0 0 0 0 0
+"""
+
+LIGGGHTS_LOG = """Setting up run at Wed Dec 16 16:56:33 2026
+
+Memory usage per processor = 10.9057 Mbytes
+    Step    Atoms             ke           erot          npair          nwall 
+       0    10000 1.071546807664473e-09 2.30828616900557e-08 24277 389 
+     100    10000 2.303117936907739e-08 2.308522459944658e-08 24276 389 
+     200    10000 7.812706395539587e-08 2.315713139810717e-08 24270 390 
+Loop time of 0.400592 on 1 procs for 200 steps with 10000 atoms, finish time Wed Dec 16 16:56:33 2026
+"""
+
+LAMMPS_LOG = """Per MPI rank memory allocation (min/avg/max) = 12.32 | 12.32 | 12.32 Mbytes
+   Step        Atoms        c_ke         c_erot       v_npair        v_nwall
+Step Atoms c_ke c_erot v_npair v_nwall 
+       0    10000 1e-09 2e-08 100 10 
+      10    10000 2e-09 2e-08 102 12 
+      20    10000 3e-09 2e-08 104 10 
+Loop time of 0.412661 on 2 procs for 20 steps with 10000 atoms
+
+95.5% CPU use with 2 MPI tasks x 1 OpenMP threads
+"""
+
+
+def pair_count(x, radius, lengths):
+    """Touching pairs, nearest image along x and y (brute force)."""
+    d = x[:, None, :] - x[None, :, :]
+    for a in (0, 1):
+        d[..., a] -= lengths[a] * np.round(d[..., a] / lengths[a])
+    r = np.sqrt((d * d).sum(axis=2))
+    i, j = np.triu_indices(len(x), 1)
+    return int((r[i, j] < 2.0 * radius).sum())
+
+
+class Beds(unittest.TestCase):
+    def test_lammps_data_with_images_and_velocities(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            p = Path(tmp) / "bed.data"
+            p.write_text(DATA)
+            bed = beds.read_lammps_data(p)
+        self.assertEqual(bed.ids.tolist(), [1, 2, 3])
+        np.testing.assert_array_equal(bed.radius, [0.001] * 3)
+        self.assertEqual(bed.x[0, 0], 0.0095 - 0.01)  # image flag -1 along x
+        self.assertEqual(bed.x[2, 1], 0.0099 + 0.01)
+        self.assertEqual(bed.v[1].tolist(), [0.0, -2e-3, 0.0])
+        self.assertEqual(bed.w[0].tolist(), [0.0, 0.0, 5.0])
+        folded = beds.wrap(bed, bed.box_lo, (0.01, 0.01, 0.1))
+        self.assertTrue(((folded.x[:, :2] >= 0) & (folded.x[:, :2] < 0.01)).all())
+
+    def test_csv_round_trip_is_exact(self):
+        bed = beds.jittered_lattice((3, 3, 2), (2.5e-3, 2.5e-3, 2.5e-3), (1.25e-3, 1.25e-3, 1.2e-3),
+                                    (0.1e-3, 0.1e-3, 0.1e-3), 15, 1e-3, seed=7, speed=0.3)
+        with tempfile.TemporaryDirectory() as tmp:
+            p = Path(tmp) / "p.csv"
+            beds.write_particles_csv(bed, p)
+            self.assertEqual(p.read_text().splitlines()[0], ",".join(beds.CSV_COLUMNS))
+            back = beds.read_particles_csv(p)
+        np.testing.assert_array_equal(back.ids, bed.ids)
+        np.testing.assert_array_equal(back.x, bed.x)
+        np.testing.assert_array_equal(back.v, bed.v)
+        self.assertEqual(back.material, "bead")
+
+    def test_lattice_is_seeded_and_free_of_overlaps(self):
+        make = lambda: beds.jittered_lattice((4, 4, 5), (2.1e-3, 2.1e-3, 2.2e-3), (1.05e-3, 1.05e-3, 1.1e-3),  # noqa
+                                             (0.04e-3, 0.04e-3, 0.08e-3), 75, 1e-3, seed=3, speed=0.1)
+        a, b = make(), make()
+        np.testing.assert_array_equal(a.x, b.x)
+        np.testing.assert_array_equal(a.v, b.v)
+        self.assertEqual(len(a), 75)
+        self.assertEqual(pair_count(a.x, 1e-3, (4 * 2.1e-3, 4 * 2.1e-3)), 0)
+        with self.assertRaises(ValueError):
+            beds.jittered_lattice((2, 2, 2), (2.0e-3, 2.1e-3, 2.1e-3), (0, 0, 0), (0.1e-3, 0, 0), 8, 1e-3, seed=1)
+
+    def test_tiling_is_exactly_periodic(self):
+        # a dense random periodic bed with contacts across the faces
+        rng = np.random.Generator(np.random.PCG64(11))
+        lengths = (8e-3, 6e-3)
+        n = 40
+        x = np.column_stack([rng.uniform(0, lengths[0], n), rng.uniform(0, lengths[1], n), rng.uniform(1e-3, 4e-3, n)])
+        bed = beds.Bed(ids=np.arange(1, n + 1), radius=np.full(n, 1e-3), x=x, v=rng.normal(size=(n, 3)),
+                       w=np.zeros((n, 3)), box_lo=(0.0, 0.0, 0.0), box_hi=(lengths[0], lengths[1], 0.1))
+        small = pair_count(x, 1e-3, lengths)
+        self.assertGreater(small, 0)
+        for nx, ny in ((3, 1), (5, 2)):
+            t = beds.tile(bed, lengths, nx, ny)
+            self.assertEqual(len(t), nx * ny * n)
+            self.assertEqual(len(set(t.ids.tolist())), nx * ny * n)
+            self.assertEqual(t.box_hi[:2], (nx * lengths[0], ny * lengths[1]))
+            np.testing.assert_array_equal(t.ids[:n], bed.ids)  # copy (0, 0) keeps its ids
+            for b in range(ny):
+                for a in range(nx):
+                    k = (a + nx * b) * n
+                    np.testing.assert_array_equal(t.x[k:k + n], x + np.array([a * lengths[0], b * lengths[1], 0.0]))
+                    np.testing.assert_array_equal(t.v[k:k + n], bed.v)
+            big = (nx * lengths[0], ny * lengths[1])
+            self.assertEqual(pair_count(t.x, 1e-3, big), nx * ny * small)
+            self.assertEqual(beds.min_image_max_distance(t.x[:n], x, big + (0.1,), (True, True, False)), 0.0)
+
+    def test_min_image_distance(self):
+        a = np.array([[0.0001, 0.5, 0.2]])
+        b = np.array([[0.9999, 0.5, 0.2]])
+        self.assertAlmostEqual(beds.min_image_max_distance(a, b, (1.0, 1.0, 1.0), (True, False, False)), 2e-4, 15)
+        self.assertAlmostEqual(beds.min_image_max_distance(a, b, (1.0, 1.0, 1.0), (False, False, False)), 0.9998, 15)
+
+
+class Logs(unittest.TestCase):
+    def test_loop_time(self):
+        lt = measure.parse_loop_time(LIGGGHTS_LOG)
+        self.assertEqual((lt.seconds, lt.procs, lt.steps, lt.atoms), (0.400592, 1, 200, 10000))
+        lt = measure.parse_loop_time(LAMMPS_LOG)
+        self.assertEqual((lt.seconds, lt.procs, lt.steps, lt.atoms), (0.412661, 2, 20, 10000))
+        self.assertIsNone(measure.parse_loop_time("ERROR: Lost atoms: original 10 current 9"))
+
+    def test_thermo_and_physics(self):
+        t = measure.parse_thermo(LIGGGHTS_LOG)
+        self.assertEqual(t.shape, (3, 6))
+        mean, z, ke = measure.thermo_physics(t, 10000)
+        self.assertEqual(mean, ((24276 + 389) + (24270 + 390)) / 2)  # steps >= 1 only
+        self.assertEqual(z, 2 * 24270 / 10000)
+        self.assertEqual(ke, 7.812706395539587e-08)
+        t = measure.parse_thermo(LAMMPS_LOG)
+        self.assertEqual(t[:, 0].tolist(), [0, 10, 20])
+        self.assertEqual(measure.thermo_physics(t, 10000)[0], 114.0)
+        self.assertTrue(math.isnan(measure.thermo_physics(measure.parse_thermo(""), 10)[0]))
+
+    def test_positions_from_a_dump_and_a_csv(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            dump = Path(tmp) / "final.dump"
+            dump.write_text("ITEM: TIMESTEP\n200\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n0 1\n0 1\n0 1\n"
+                            "ITEM: ATOMS id x y z\n2 0.5 0.25 0.125\n1 1e-3 2e-3 3e-3\n")
+            ids, x = measure.read_positions(dump)
+            self.assertEqual(ids.tolist(), [1, 2])
+            self.assertEqual(x[1].tolist(), [0.5, 0.25, 0.125])
+            csv = Path(tmp) / "final.csv"
+            csv.write_text("id,x,y,z,vx,vy,vz,wx,wy,wz\n1,1e-3,2e-3,3e-3,0,0,0,0,0,0\n")
+            ids, x = measure.read_positions(csv)
+            self.assertEqual((ids.tolist(), x.tolist()), ([1], [[1e-3, 2e-3, 3e-3]]))
+
+
+class Csv(unittest.TestCase):
+    def test_columns_are_the_contract(self):
+        self.assertEqual(tables.COLUMNS, ["scene", "code", "model", "ledger", "threads", "particles", "steps",
+                                          "wall_seconds", "particle_steps_per_second", "ns_per_contact",
+                                          "contacts_mean", "coordination_final", "ke_final", "peak_rss_mb"])
+
+    def test_row_write_read_merge(self):
+        c = measure.Config("settled_bed_10k", "native", "proposed", True, 2)
+        m = measure.Measured(c, 10000, 200, 0.5, 24000.0, 4.8, 1e-7, 30.0)
+        row = tables.row_of(m)
+        self.assertEqual(list(row), tables.COLUMNS)
+        self.assertEqual(row["particle_steps_per_second"], 10000 * 200 / 0.5)
+        self.assertEqual(row["ns_per_contact"], 0.5e9 / (200 * 24000.0))
+        self.assertEqual(row["ledger"], "on")
+        with tempfile.TemporaryDirectory() as tmp:
+            p = Path(tmp) / "bench.csv"
+            tables.write_csv(p, [row])
+            back = tables.read_csv(p)
+            self.assertEqual(p.read_text().splitlines()[0], ",".join(tables.COLUMNS))
+        self.assertEqual(back[0], row)
+        other = dict(row, code="liggghts", model="liggghts_history", ledger="off")
+        again = dict(row, wall_seconds=0.4)
+        merged = tables.merge([row, other], [again])
+        self.assertEqual(len(merged), 2)
+        self.assertIn(again, merged)
+
+    def test_runs_of_a_scene(self):
+        cs = bench_command.configs_for("collapse_10k", ["native", "lammps"], [1, 2])
+        self.assertEqual([(c.code, c.model, c.ledger, c.threads) for c in cs[:4]],
+                         [("native", "liggghts_history", False, 1), ("native", "proposed", False, 1),
+                          ("native", "proposed", True, 1), ("lammps", "lammps_mindlin", False, 1)])
+        self.assertEqual(len(cs), 8)
+
+
+if __name__ == "__main__":
+    unittest.main()
