@@ -14,12 +14,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
+find_package(OpenMP REQUIRED)  # threads of the stepper (model/engine/stepper.h); comes with GCC
 
 # The contact kernel and the engine are header-only templates (Eigen only), so
 # the same physics can be built into other hosts.
 add_library(demv_kernel INTERFACE)
 target_include_directories(demv_kernel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(demv_kernel INTERFACE Eigen3::Eigen)
+target_link_libraries(demv_kernel INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 set(DEMV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 

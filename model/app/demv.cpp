@@ -1,5 +1,5 @@
 // demv — the native runner.
-//   demv run CASE.yaml [--set key.path=value ...] [--out DIR]
+//   demv run CASE.yaml [--set key.path=value ...] [--out DIR] [--threads N]
 //   demv suite [--out DIR] CASE.yaml ...   every case with every native tangential model
 //   demv resolve CASE.yaml [--set ...]     the validated case and its derived numbers, as JSON
 //   demv replay CASE.yaml --code C --steps FILE --out DIR   a reference run through the kernel (replay.h)
@@ -28,7 +28,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage:\n"
-    "  demv run CASE.yaml [--set key.path=value ...] [--out DIR]\n"
+    "  demv run CASE.yaml [--set key.path=value ...] [--out DIR] [--threads N]\n"
+    "              N OpenMP threads (default 1): bitwise the same results for every N\n"
     "  demv suite [--out DIR] CASE.yaml ...\n"
     "  demv resolve CASE.yaml [--set key.path=value ...]   the validated case as JSON\n"
     "  demv replay CASE.yaml --code liggghts|lammps --steps FILE --out DIR [--set ...]\n"
@@ -46,15 +47,31 @@ struct CaseArguments {
   std::string file;
   std::vector<std::string> overrides;
   std::string out;
+  int threads = 1;
 };
+
+/// Largest --threads accepted.
+constexpr int kMaxThreads = 1024;
 
 /// Empty on success, else what is wrong with the command line.
 std::string parse_case_arguments(const std::vector<std::string>& args, bool accepts_out, CaseArguments& a) {
   for (std::size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--set" || (accepts_out && args[k] == "--out")) {
+    if (args[k] == "--set" || (accepts_out && (args[k] == "--out" || args[k] == "--threads"))) {
       if (k + 1 >= args.size()) return args[k] + " needs a value";
       if (args[k] == "--set") {
         a.overrides.push_back(args[k + 1]);
+      } else if (args[k] == "--threads") {
+        const std::string& v = args[k + 1];
+        std::size_t used = 0;
+        long n = 0;
+        try {
+          n = std::stol(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || n < 1 || n > kMaxThreads)
+          return "--threads " + v + ": needs a whole number from 1 to " + std::to_string(kMaxThreads);
+        a.threads = static_cast<int>(n);
       } else {
         a.out = args[k + 1];
       }
@@ -74,7 +91,7 @@ int cmd_run(const std::vector<std::string>& args) {
   const std::string& out = a.out;
   const Case c = load_case(a.file, a.overrides);
   const fs::path dir = out.empty() ? fs::path("runs") / c.name : fs::path(out);
-  const CaseRun r = run_case(c, dir);
+  const CaseRun r = run_case(c, dir, a.threads);
   std::printf("%s: %s, %ld steps of %.6g s, %zu contact episode(s), %.3f s -> %s\n", c.name.c_str(),
               std::string(tangential_name(c.contact.model.tangential)).c_str(), c.steps, c.dt,
               r.result.episodes.size(), r.wall_seconds, dir.string().c_str());

@@ -7,9 +7,11 @@
 
 namespace demv {
 
-CaseRun run_case(const Case& c, const std::filesystem::path& out_dir) {
+CaseRun run_case(const Case& c, const std::filesystem::path& out_dir, int threads) {
   Scene scene = make_scene(c);
   RunWriter writer(out_dir, c.output_every, c.output_energy, c.output_contacts, c.output_trajectory);
+  if (c.output_final) writer.keep_final(c.steps);
+  scene.threads = threads;
   const unsigned features = required_features(scene, c.contact.model, c.output_energy);
   const auto t0 = std::chrono::steady_clock::now();
   CaseRun run;

@@ -15,6 +15,7 @@ struct CaseRun {
   double wall_seconds = 0.0;
 };
 
-CaseRun run_case(const Case& c, const std::filesystem::path& out_dir);
+/// threads: OpenMP threads of the stepper (>= 1); the results do not depend on it.
+CaseRun run_case(const Case& c, const std::filesystem::path& out_dir, int threads = 1);
 
 }  // namespace demv

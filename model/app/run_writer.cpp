@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <sys/resource.h>
+
 #include "../engine/features.h"
 #include "json_writer.h"
 #include "number_format.h"
@@ -20,6 +22,13 @@ fs::path temporary_name(const fs::path& final_path) {
 }
 
 namespace {
+
+/// Peak resident memory of this process so far, MiB (getrusage: KiB on Linux).
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
 
 std::ofstream open_partial(const fs::path& dir, const char* name, const char* header) {
   std::ofstream f(temporary_name(dir / name), std::ios::binary | std::ios::trunc);
@@ -56,7 +65,22 @@ RunWriter::RunWriter(fs::path dir, long every, bool energy, bool contacts, bool 
   if (energy_on_) energy_file_ = open_partial(dir_, "energy.csv", kEnergyHeader);
 }
 
+void RunWriter::keep_final(long last_step) {
+  final_step_ = last_step;
+  final_ = open_partial(dir_, "final.csv", "id,x,y,z,vx,vy,vz,wx,wy,wz");
+}
+
 void RunWriter::on_step(const StepView& view) {
+  if (view.step == final_step_) {
+    for (const Particle& p : view.particles) {
+      line_ = std::to_string(p.id);
+      put(line_, p.x);
+      put(line_, p.v);
+      put(line_, p.w);
+      line_ += '\n';
+      final_ << line_;
+    }
+  }
   double total = 0.0;
   if (view.ledger) {
     total = view.ledger->total();
@@ -118,14 +142,15 @@ void RunWriter::finish(const Case& c, const RunResult& result, double wall_secon
   close_into_place(trajectory_, dir_, "trajectory.csv");
   close_into_place(contacts_, dir_, "contacts.csv");
   close_into_place(energy_file_, dir_, "energy.csv");
+  close_into_place(final_, dir_, "final.csv");
   fs::rename(temporary_name(dir_ / "summary.json"), dir_ / "summary.json");
 }
 
 void RunWriter::abandon() {
-  for (auto* f : {&trajectory_, &contacts_, &energy_file_})
+  for (auto* f : {&trajectory_, &contacts_, &energy_file_, &final_})
     if (f->is_open()) f->close();
   std::error_code ignored;
-  for (const char* name : {"trajectory.csv", "contacts.csv", "energy.csv", "summary.json"})
+  for (const char* name : {"trajectory.csv", "contacts.csv", "energy.csv", "final.csv", "summary.json"})
     fs::remove(temporary_name(dir_ / name), ignored);
 }
 
@@ -202,6 +227,38 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
     j.number(l.total());
     j.key("residual");
     j.number(l.total() - energy.e0);
+    j.end_object();
+  }
+  if (!code) {
+    const RunPerformance& p = result.performance;
+    j.key("performance");
+    j.begin_object();
+    j.key("threads");
+    j.integer(p.threads);
+    j.key("particles");
+    j.integer(p.particles);
+    j.key("steps");
+    j.integer(c.steps);
+    j.key("loop_seconds");
+    j.number(p.loop_seconds);
+    j.key("particle_steps_per_second");
+    j.number(p.loop_seconds > 0.0 ? static_cast<double>(p.particles) * static_cast<double>(c.steps) / p.loop_seconds : 0.0);
+    j.key("contacts_mean");
+    j.number(p.contacts_mean);
+    j.key("pair_contacts_final");
+    j.integer(p.pair_contacts_final);
+    j.key("wall_contacts_final");
+    j.integer(p.wall_contacts_final);
+    j.key("coordination_final");
+    j.number(p.particles > 0 ? 2.0 * static_cast<double>(p.pair_contacts_final) / static_cast<double>(p.particles) : 0.0);
+    j.key("ke_final");
+    j.number(p.ke_final);
+    j.key("ke_rot_final");
+    j.number(p.ke_rot_final);
+    j.key("peak_rss_mb");
+    j.number(peak_rss_mb());
+    j.key("neighbor_builds");
+    j.integer(p.neighbor_builds);
     j.end_object();
   }
   if (code) {

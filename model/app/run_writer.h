@@ -40,6 +40,9 @@ class RunWriter : public StepObserver {
   /// contacts / trajectory false: that file is not written (output.contacts, output.trajectory).
   RunWriter(std::filesystem::path dir, long every, bool energy, bool contacts = true, bool trajectory = true);
   void on_step(const StepView& view) override;
+  bool wants_contacts(long step) const override { return contacts_on_ && step % every_ == 0; }
+  /// final.csv: every particle at step `last_step` (output.final).
+  void keep_final(long last_step);
   /// Writes summary.json and renames every file into place.
   void finish(const Case& c, const RunResult& result, double wall_seconds, const CodeProvenance* code = nullptr);
   /// Closes and removes the partial files (after a failure).
@@ -52,7 +55,8 @@ class RunWriter : public StepObserver {
   bool energy_on_;
   bool contacts_on_;
   bool trajectory_on_;
-  std::ofstream trajectory_, energy_file_, contacts_;
+  std::ofstream trajectory_, energy_file_, contacts_, final_;
+  long final_step_ = -1;
   EnergySummary energy_;
   bool have_e0_ = false;
   std::string line_;

@@ -31,7 +31,7 @@ const std::vector<std::string> kContactKeys = {"normal",      "damping",    "dam
                                                "kt_over_kn",  "kt",         "tangential_damping_ratio", "limit_force"};
 const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
 const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material"};
-const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory"};
+const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory", "final"};
 const std::vector<std::string> kNeighborKeys = {"skin"};
 const std::vector<std::string> kDomainKeys = {"lo", "hi", "periodic"};
 
@@ -397,6 +397,7 @@ void read_output(const Reader& rd, const YAML::Node& root, Case& c) {
   c.output_energy = rd.boolean(o, "output", "energy", true);
   c.output_contacts = rd.boolean(o, "output", "contacts", true);
   c.output_trajectory = rd.boolean(o, "output", "trajectory", true);
+  c.output_final = rd.boolean(o, "output", "final", false);
 }
 
 void read_neighbor(const Reader& rd, const YAML::Node& root, Case& c) {

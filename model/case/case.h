@@ -76,6 +76,7 @@ struct Case {
   bool output_energy = true;
   bool output_contacts = true;    // contacts.csv
   bool output_trajectory = true;  // trajectory.csv
+  bool output_final = false;      // final.csv: the last step's positions and velocities
   std::optional<CaseDomain> domain;  // absent: unbounded
   std::optional<double> skin;     // neighbor.skin, m; absent: kDefaultSkinFraction of the largest diameter
   YAML::Node as_run;  // the case after --set overrides

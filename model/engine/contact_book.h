@@ -18,6 +18,13 @@
 //   (update_state_energy).
 // Episode times are the zero crossings of the overlap, interpolated linearly
 // between the steps on either side.
+//
+// Records live in slots of one vector (reused after separation); a host keeps
+// each contact's slot (the stepper, per candidate pair) or finds it by its pair
+// (`touch`, the replay). `settle` touches one record and its episode only, so
+// contacts can be evaluated in parallel; `add`, `open` and `end_broken` run in
+// a fixed order (first touch, then candidate order) so the sums do not depend
+// on the threads.
 #pragma once
 
 #include <algorithm>
@@ -56,6 +63,9 @@ class ContactBook {
  public:
   struct Record {
     std::array<double, HistorySize> history{};
+    std::size_t i = 0;
+    long j = 0;  // particle index, or -1 - wall
+    bool open = false;
     Vec3 f_prev = Vec3::Zero();  // elastic tangential force at the last step's end
     double kt_prev = 0.0;
     double last_overlap = 0.0;
@@ -74,37 +84,94 @@ class ContactBook {
     pe_tangential_pass_ = 0.0;
   }
 
-  /// The record of contact (i, j) (j < 0: wall -1 - j), opened at its first touch.
-  Record& touch(std::size_t i, long j, double overlap, double time, bool update_history) {
-    auto [it, inserted] = contacts_.try_emplace(key(i, j));
-    Record& rec = it->second;
-    if (inserted) {
-      ContactEpisode e;
-      e.i = s_.particles[i].id;
-      e.j = j < 0 ? static_cast<int>(j) : s_.particles[static_cast<std::size_t>(j)].id;
-      e.start_time = time;
-      if (update_history) {
-        const double before = overlap_at(i, j, 1.0);
-        if (before <= 0.0) e.start_time = crossing_time(time, before, overlap_at(i, j, 0.0));
-      }
-      rec.episode = episodes_.size();
-      episodes_.push_back(e);
-      open_keys_.push_back({i, j});
+  /// No record (a candidate pair that has not touched yet).
+  static constexpr std::int32_t kNoRecord = -1;
+
+  /// True when `slot` is the open record of contact (i, j) (thread-safe).
+  bool holds(std::int32_t slot, std::size_t i, long j) const {
+    if (slot < 0) return false;
+    const Record& r = records_[static_cast<std::size_t>(slot)];
+    return r.open && r.i == i && r.j == j;
+  }
+  Record& at(std::int32_t slot) { return records_[static_cast<std::size_t>(slot)]; }
+
+  /// Opens the record of contact (i, j) at its first touch and returns its
+  /// slot (not thread-safe: it may grow the storage and the episode list).
+  std::int32_t open(std::size_t i, long j, double time, bool update_history) {
+    std::int32_t slot;
+    if (!free_.empty()) {
+      slot = free_.back();
+      free_.pop_back();
+    } else {
+      slot = static_cast<std::int32_t>(records_.size());
+      records_.emplace_back();
     }
+    Record& rec = records_[static_cast<std::size_t>(slot)];
+    rec = Record{};
+    rec.i = i;
+    rec.j = j;
+    rec.open = true;
+    ContactEpisode e;
+    e.i = s_.particles[i].id;
+    e.j = j < 0 ? static_cast<int>(j) : s_.particles[static_cast<std::size_t>(j)].id;
+    e.start_time = time;
+    if (update_history) {
+      const double before = overlap_at(i, j, 1.0);
+      if (before <= 0.0) e.start_time = crossing_time(time, before, overlap_at(i, j, 0.0));
+    }
+    rec.episode = episodes_.size();
+    episodes_.push_back(e);
+    open_.push_back(slot);
+    return slot;
+  }
+
+  /// The contact is evaluated in this pass (thread-safe: touches `rec` only).
+  void mark(Record& rec, double overlap) const {
     rec.seen = pass_;
     rec.last_overlap = overlap;
+  }
+
+  /// The record of contact (i, j), found by its pair (j < 0: wall -1 - j),
+  /// opened at its first touch: for hosts without their own slots (the replay).
+  Record& touch(std::size_t i, long j, double overlap, double time, bool update_history) {
+    auto [it, inserted] = keyed_.try_emplace(key(i, j), kNoRecord);
+    if (inserted) it->second = open(i, j, time, update_history);
+    Record& rec = at(it->second);
+    mark(rec, overlap);
     return rec;
   }
 
-  /// Books one evaluated contact: ledger terms, episode extremes, the sample.
-  void book(Record& rec, std::size_t i, long j, const ContactFrame& frame, const ContactArms& arms,
-            const NormalResult& nr, double kt, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+  /// Calls fn(slot, i, j) for every open record, in order of first touch.
+  template <class Fn>
+  void for_each_open(Fn&& fn) const {
+    for (const std::int32_t slot : open_) {
+      const Record& r = records_[static_cast<std::size_t>(slot)];
+      fn(slot, r.i, r.j);
+    }
+  }
+
+  /// The ledger terms of one evaluated contact, summed by `add` in a fixed order.
+  struct LedgerIncrement {
+    double pe_normal = 0.0;
+    double pe_tangential = 0.0;
+    double coupling = 0.0;
+    double friction = 0.0;
+    bool history_update = false;
+  };
+
+  /// What one evaluated contact leaves in its own record and episode: the
+  /// ledger's state for the next step and the extremes; returns its ledger
+  /// terms. Thread-safe: touches `rec` and its episode only.
+  LedgerIncrement settle(Record& rec, const ContactFrame& frame, const ContactArms& arms, const NormalResult& nr,
+                         double kt, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+    LedgerIncrement inc;
     if constexpr (kUseLedger) {
-      pe_normal_pass_ += nr.potential();
-      pe_tangential_pass_ += spring_energy(to.f_elastic, kt);
+      inc.pe_normal = nr.potential();
+      inc.pe_tangential = spring_energy(to.f_elastic, kt);
+      inc.history_update = update_history;
       if (update_history) {
-        ledger_.coupling += coupling_increment(rec.f_prev.squaredNorm(), rec.kt_prev, kt);
-        ledger_.diss_friction += friction_increment(to.f_start, to.f_elastic, vt, s_.dt, kt);
+        inc.coupling = coupling_increment(rec.f_prev.squaredNorm(), rec.kt_prev, kt);
+        inc.friction = friction_increment(to.f_start, to.f_elastic, vt, s_.dt, kt);
       }
       rec.f_prev = to.f_elastic;
       rec.kt_prev = kt;
@@ -122,7 +189,25 @@ class ContactBook {
     ContactEpisode& e = episodes_[rec.episode];
     e.max_overlap = std::max(e.max_overlap, frame.overlap);
     e.max_normal_force = std::max(e.max_normal_force, nr.f_total);
+    return inc;
+  }
 
+  /// Adds one contact's ledger terms (call in the order of the contacts).
+  void add(const LedgerIncrement& inc) {
+    if constexpr (kUseLedger) {
+      pe_normal_pass_ += inc.pe_normal;
+      pe_tangential_pass_ += inc.pe_tangential;
+      if (inc.history_update) {
+        ledger_.coupling += inc.coupling;
+        ledger_.diss_friction += inc.friction;
+      }
+    } else {
+      (void)inc;
+    }
+  }
+
+  ContactSample sample(std::size_t i, long j, const ContactFrame& frame, const NormalResult& nr,
+                       const TangentialOutput& to) const {
     ContactSample cs;
     cs.i = s_.particles[i].id;
     cs.j = j < 0 ? static_cast<int>(j) : s_.particles[static_cast<std::size_t>(j)].id;
@@ -132,7 +217,15 @@ class ContactBook {
     cs.fe = to.f_elastic;
     cs.lambda = to.lambda;
     cs.state = to.state;
-    samples_.push_back(cs);
+    return cs;
+  }
+  void add_sample(const ContactSample& cs) { samples_.push_back(cs); }
+
+  /// Books one evaluated contact: settle, add, and its sample.
+  void book(Record& rec, std::size_t i, long j, const ContactFrame& frame, const ContactArms& arms,
+            const NormalResult& nr, double kt, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+    add(settle(rec, frame, arms, nr, kt, to, vt, update_history));
+    add_sample(sample(i, j, frame, nr, to));
   }
 
   /// Contacts not evaluated in this pass have separated: their history is
@@ -140,14 +233,15 @@ class ContactBook {
   /// Particle velocities are those of the force evaluation (half step).
   void end_broken(double time) {
     std::size_t kept = 0;
-    for (std::size_t k = 0; k < open_keys_.size(); ++k) {
-      const auto [i, j] = open_keys_[k];
-      auto it = contacts_.find(key(i, j));
-      Record& rec = it->second;
+    for (std::size_t k = 0; k < open_.size(); ++k) {
+      const std::int32_t slot = open_[k];
+      Record& rec = at(slot);
       if (rec.seen == pass_) {
-        open_keys_[kept++] = open_keys_[k];
+        open_[kept++] = slot;
         continue;
       }
+      const std::size_t i = rec.i;
+      const long j = rec.j;
       if constexpr (kUseLedger) {
         const Vec3 du = s_.dt * tangential_velocity(i, j, rec.pending);
         ledger_.lost_at_separation += spring_energy(rec.f_prev, rec.kt_prev) - 0.5 * rec.f_prev.dot(du);
@@ -155,9 +249,11 @@ class ContactBook {
         ledger_.diss_tangential += 0.5 * s_.dt * rec.pending.power_tangential;
       }
       episodes_[rec.episode].end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
-      contacts_.erase(it);
+      rec.open = false;
+      free_.push_back(slot);
+      if (!keyed_.empty()) keyed_.erase(key(i, j));
     }
-    open_keys_.resize(kept);
+    open_.resize(kept);
   }
 
   /// Viscous power of this step's forces with the full-step velocities,
@@ -166,8 +262,11 @@ class ContactBook {
     if constexpr (!kUseLedger) return;
     const Vec3 zero = Vec3::Zero();
     const double half_dt = 0.5 * s_.dt;
-    for (const auto& [i, j] : open_keys_) {
-      PendingViscous& pv = contacts_.find(key(i, j))->second.pending;
+    for (const std::int32_t slot : open_) {
+      Record& rec = at(slot);
+      const std::size_t i = rec.i;
+      const long j = rec.j;
+      PendingViscous& pv = rec.pending;
       const Particle& pi = s_.particles[i];
       const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
       const double p_normal = -pv.f_normal * vr.dot(pv.n);
@@ -255,8 +354,10 @@ class ContactBook {
   }
 
   Scene& s_;
-  std::unordered_map<std::uint64_t, Record> contacts_;
-  std::vector<std::pair<std::size_t, long>> open_keys_;  // contacts in order of first touch
+  std::vector<Record> records_;                            // by slot
+  std::vector<std::int32_t> free_;                         // slots of closed records, reused last-in first-out
+  std::vector<std::int32_t> open_;                         // slots of the open records, in order of first touch
+  std::unordered_map<std::uint64_t, std::int32_t> keyed_;  // (i, j) -> slot, for `touch` only
   std::vector<ContactSample> samples_;
   std::vector<ContactEpisode> episodes_;
   EnergyLedger ledger_;

@@ -45,6 +45,24 @@ class StepObserver {
  public:
   virtual ~StepObserver() = default;
   virtual void on_step(const StepView& view) = 0;
+  /// Whether on_step of `step` reads the contact samples (else the engine skips them).
+  virtual bool wants_contacts(long step) const {
+    (void)step;
+    return true;
+  }
+};
+
+/// What the run cost and what it ended with (the engine's own figures; bench).
+struct RunPerformance {
+  int threads = 1;
+  long particles = 0;
+  double loop_seconds = 0.0;    // the time-step loop, set-up evaluation and output opening excluded
+  double contacts_mean = 0.0;   // touching contacts (pair + wall) per step, steps 1..S
+  long pair_contacts_final = 0;
+  long wall_contacts_final = 0;
+  long neighbor_builds = 0;
+  double ke_final = 0.0;        // translational, J
+  double ke_rot_final = 0.0;    // rotational, J
 };
 
 struct RunResult {
@@ -52,6 +70,7 @@ struct RunResult {
   EnergyLedger final_ledger;
   bool ledger = false;
   unsigned features = 0;
+  RunPerformance performance;
 };
 
 }  // namespace demv

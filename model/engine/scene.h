@@ -41,8 +41,9 @@ struct Scene {
   double dt = 0.0;
   long steps = 0;
   double mu = 0.0;
-  double skin = 0.0;
-  Domain domain;  // unbounded unless the case gives one  // Verlet skin of the neighbour list, m (neighbor_list.h)
+  double skin = 0.0;  // Verlet skin of the neighbour list, m (neighbor_list.h)
+  Domain domain;      // unbounded unless the case gives one
+  int threads = 1;    // OpenMP threads of the stepper; results do not depend on it (stepper.h)
   int material_count = 0;
   /// both slots' parameters by material pair, row-major material_count^2
   std::vector<PairParameters> pair_parameters;

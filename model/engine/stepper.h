@@ -15,14 +15,29 @@
 //   no drift and no half-step offset; tangential spring, coupling and friction
 //   follow tangential_ledger.h; the booking itself is contact_book.h.
 //
+// Threads (`threads` > 1, OpenMP) give bitwise the results of one thread:
+//   1. every candidate contact (neighbor_list.h) is evaluated in parallel; an
+//      evaluation reads the particles and writes only its own record (history,
+//      ledger state, episode extremes) and its own outcome slot;
+//   2. one serial pass in candidate order opens the records of new contacts
+//      (episodes in a fixed order) and sums the ledger terms;
+//   3. each particle sums its contacts' forces and torques in parallel, in
+//      candidate order (pairs by (i, j), then walls): the order of a serial loop
+//      over the contacts that adds each force to i and subtracts it from j.
+// No floating-point sum depends on how the work is split among threads.
+//
 // Template parameters: the tangential model T (its history size and arms) and
 // the feature set F (features.h); what F leaves out is not compiled.
 #pragma once
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
@@ -43,36 +58,74 @@ class Stepper {
   static constexpr bool kUseWalls = has(F, kWalls);
   static constexpr bool kUseGravity = has(F, kGravity);
   static constexpr bool kUsePeriodic = has(F, kPeriodic);
+  using Book = ContactBook<T::history_size, F>;
+
+  /// A candidate contact: particle i with particle j, or with wall -1 - j.
+  struct Candidate {
+    std::uint32_t i = 0;
+    std::int32_t j = 0;
+    std::int32_t slot = Book::kNoRecord;  // its record in the book while it touches
+  };
+  enum : std::uint8_t { kApart = 0, kTouching = 1, kNew = 2 };
+  /// What an evaluated contact applies, kept until its particles sum it.
+  struct Outcome {
+    Vec3 force = Vec3::Zero();  // on i (minus on j)
+    Vec3 torque_i = Vec3::Zero();
+    Vec3 torque_j = Vec3::Zero();
+    typename Book::LedgerIncrement ledger;
+  };
 
  public:
-  Stepper(Scene& scene, const T& model) : s_(scene), model_(model), book_(scene), neighbors_(scene.skin) {}
+  Stepper(Scene& scene, const T& model)
+      : s_(scene), model_(model), book_(scene), neighbors_(scene.skin), threads_(std::max(1, scene.threads)) {}
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
-    compute_forces(/*update_history=*/false, 0.0);
+    compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0));
     if constexpr (kUseLedger) {
       book_.book_viscous(/*setup=*/true);
       book_.update_state_energy();
     }
     book_.publish(observer, 0);
+    double contacts_sum = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
     for (long step = 1; step <= s_.steps; ++step) {
       initial_integrate();
       keep_in_domain(step);
-      compute_forces(/*update_history=*/true, static_cast<double>(step) * dt);
+      compute_forces(/*update_history=*/true, static_cast<double>(step) * dt, observer.wants_contacts(step));
       final_integrate();
       if constexpr (kUseLedger) {
         book_.book_viscous(/*setup=*/false);
         book_.update_state_energy();
       }
       book_.publish(observer, step);
+      contacts_sum += static_cast<double>(pair_contacts_ + wall_contacts_);
     }
-    return book_.result();
+    RunResult r = book_.result();
+    RunPerformance& perf = r.performance;
+    perf.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    perf.threads = threads_;
+    perf.particles = static_cast<long>(s_.particles.size());
+    perf.contacts_mean = s_.steps > 0 ? contacts_sum / static_cast<double>(s_.steps) : 0.0;
+    perf.pair_contacts_final = pair_contacts_;
+    perf.wall_contacts_final = wall_contacts_;
+    perf.neighbor_builds = neighbors_.builds();
+    for (const Particle& p : s_.particles) {
+      perf.ke_final += 0.5 * p.mass * p.v.squaredNorm();
+      perf.ke_rot_final += 0.5 * p.inertia() * p.w.squaredNorm();
+    }
+    return r;
   }
 
  private:
+  std::ptrdiff_t particle_count() const { return static_cast<std::ptrdiff_t>(s_.particles.size()); }
+
   void initial_integrate() {
     const double dtf = 0.5 * s_.dt;
-    for (Particle& p : s_.particles) {
+    auto& ps = s_.particles;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
+      Particle& p = ps[static_cast<std::size_t>(k)];
       p.v += (dtf / p.mass) * p.f;
       p.x += s_.dt * p.v;
       if constexpr (kUseRotation) p.w += (dtf / kInertiaFactor / (p.radius * p.radius * p.mass)) * p.t;
@@ -94,49 +147,151 @@ class Stepper {
 
   void final_integrate() {
     const double dtf = 0.5 * s_.dt;
-    for (Particle& p : s_.particles) {
+    auto& ps = s_.particles;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
+      Particle& p = ps[static_cast<std::size_t>(k)];
       p.v += (dtf / p.mass) * p.f;
       if constexpr (kUseRotation) p.w += (dtf / kInertiaFactor / (p.radius * p.radius * p.mass)) * p.t;
     }
   }
 
-  void compute_forces(bool update_history, double time) {
+  ContactFrame frame_of(const Candidate& c) const {
+    const auto& ps = s_.particles;
+    const Particle& pi = ps[c.i];
+    if (c.j < 0) {
+      const Wall& w = s_.walls[static_cast<std::size_t>(-c.j - 1)];
+      return sphere_plane_frame(pi.x, pi.radius, w.point, w.normal);
+    }
+    const Particle& pj = ps[static_cast<std::size_t>(c.j)];
+    const Vec3 xj = kUsePeriodic ? Vec3(pi.x - s_.domain.nearest(pi.x - pj.x)) : pj.x;
+    return sphere_sphere_frame(pi.x, xj, pi.radius, pj.radius);
+  }
+
+  void compute_forces(bool update_history, double time, bool want_samples) {
     book_.begin_pass();
-    for (Particle& p : s_.particles) {
-      p.f.setZero();
-      p.t.setZero();
-    }
-    auto& ps = s_.particles;
-    neighbors_.update(s_);
-    for (const auto& [i, j] : neighbors_.pairs()) {
-      const Vec3 xj = kUsePeriodic ? Vec3(ps[i].x - s_.domain.nearest(ps[i].x - ps[j].x)) : ps[j].x;
-      const ContactFrame frame = sphere_sphere_frame(ps[i].x, xj, ps[i].radius, ps[j].radius);
-      if (frame.overlap > 0.0) interact(i, static_cast<long>(j), frame, update_history, time);
-    }
-    if constexpr (kUseWalls) {
-      for (const auto& [i, w] : neighbors_.wall_pairs()) {
-        const ContactFrame frame = sphere_plane_frame(ps[i].x, ps[i].radius, s_.walls[w].point, s_.walls[w].normal);
-        if (frame.overlap > 0.0) interact(i, -static_cast<long>(w) - 1, frame, update_history, time);
+    if (neighbors_.update(s_)) attach_candidates();
+    const auto nc = static_cast<std::ptrdiff_t>(candidates_.size());
+    if (want_samples) samples_.resize(candidates_.size());
+
+    // 1. every candidate whose record is open, in parallel
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (std::ptrdiff_t k = 0; k < nc; ++k) {
+      const Candidate& c = candidates_[static_cast<std::size_t>(k)];
+      const ContactFrame frame = frame_of(c);
+      std::uint8_t& state = state_[static_cast<std::size_t>(k)];
+      if (!(frame.overlap > 0.0)) {
+        state = kApart;
+      } else if (!book_.holds(c.slot, c.i, c.j)) {
+        state = kNew;
+      } else {
+        state = kTouching;
+        auto& rec = book_.at(c.slot);
+        book_.mark(rec, frame.overlap);
+        interact(c, frame, rec, update_history, outcome_[static_cast<std::size_t>(k)],
+                 want_samples ? &samples_[static_cast<std::size_t>(k)] : nullptr);
       }
     }
+
+    // 2. in candidate order: new contacts open their record, the ledger adds up
+    pair_contacts_ = 0;
+    wall_contacts_ = 0;
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      if (state_[k] == kApart) continue;
+      Candidate& c = candidates_[k];
+      if (state_[k] == kNew) {
+        const ContactFrame frame = frame_of(c);
+        c.slot = book_.open(c.i, c.j, time, update_history);
+        auto& rec = book_.at(c.slot);
+        book_.mark(rec, frame.overlap);
+        interact(c, frame, rec, update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
+        state_[k] = kTouching;
+      }
+      ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
+      if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
+      if (want_samples) book_.add_sample(samples_[k]);
+    }
     book_.end_broken(time);
-    if constexpr (kUseGravity) {
-      for (Particle& p : ps) p.f += p.mass * s_.gravity;
+
+    // 3. each particle sums its contacts in candidate order
+    auto& ps = s_.particles;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (std::ptrdiff_t p = 0; p < particle_count(); ++p) {
+      Vec3 f = Vec3::Zero();
+      Vec3 t = Vec3::Zero();
+      const auto begin = incidence_start_[static_cast<std::size_t>(p)];
+      const auto end = incidence_start_[static_cast<std::size_t>(p) + 1];
+      for (auto e = begin; e < end; ++e) {
+        const std::uint32_t code = incidence_[e];
+        const std::size_t k = code >> 1;
+        if (state_[k] != kTouching) continue;
+        const Outcome& o = outcome_[k];
+        if ((code & 1u) == 0u) {
+          f += o.force;
+          if constexpr (kUseRotation) t -= o.torque_i;
+        } else {
+          f -= o.force;
+          if constexpr (kUseRotation) t -= o.torque_j;
+        }
+      }
+      Particle& pp = ps[static_cast<std::size_t>(p)];
+      if constexpr (kUseGravity) f += pp.mass * s_.gravity;
+      pp.f = f;
+      pp.t = t;
     }
   }
 
-  /// Evaluate the contact (normal slot, then tangential model), apply its
-  /// force and torque, then book it.
-  void interact(std::size_t i, long j, const ContactFrame& frame, bool update_history, double time) {
-    Particle& pi = s_.particles[i];
-    const bool wall = j < 0;
-    Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
-    const int mj = wall ? s_.walls[static_cast<std::size_t>(-j - 1)].material : pj->material;
+  /// After a neighbour-list build: the candidates, each with the record it
+  /// already has, and each particle's candidates in candidate order.
+  void attach_candidates() {
+    std::unordered_map<std::uint64_t, std::int32_t> open;
+    open.reserve(2 * candidates_.size() + 16);
+    book_.for_each_open([&](std::int32_t slot, std::size_t i, long j) { open.emplace(pair_key(i, j), slot); });
+    const auto find = [&](std::size_t i, long j) {
+      const auto it = open.find(pair_key(i, j));
+      return it == open.end() ? Book::kNoRecord : it->second;
+    };
+    candidates_.clear();
+    for (const auto& [i, j] : neighbors_.pairs())
+      candidates_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), find(i, static_cast<long>(j))});
+    if constexpr (kUseWalls) {
+      for (const auto& [i, w] : neighbors_.wall_pairs()) {
+        const long j = -static_cast<long>(w) - 1;
+        candidates_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), find(i, j)});
+      }
+    }
+    state_.assign(candidates_.size(), kApart);
+    outcome_.resize(candidates_.size());
+    incidence_start_.assign(s_.particles.size() + 1, 0);
+    for (const Candidate& c : candidates_) {
+      ++incidence_start_[c.i + 1];
+      if (c.j >= 0) ++incidence_start_[static_cast<std::size_t>(c.j) + 1];
+    }
+    for (std::size_t p = 0; p < s_.particles.size(); ++p) incidence_start_[p + 1] += incidence_start_[p];
+    incidence_.resize(incidence_start_.back());
+    std::vector<std::size_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      const Candidate& c = candidates_[k];
+      incidence_[fill[c.i]++] = static_cast<std::uint32_t>(k << 1);
+      if (c.j >= 0) incidence_[fill[static_cast<std::size_t>(c.j)]++] = static_cast<std::uint32_t>((k << 1) | 1u);
+    }
+  }
+
+  static std::uint64_t pair_key(std::size_t i, long j) {
+    return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(static_cast<std::int32_t>(j));
+  }
+
+  /// Evaluate the contact (normal slot, then tangential model) into its
+  /// outcome, then settle its record (thread-safe: writes `rec`, `out`, `sample`).
+  void interact(const Candidate& c, const ContactFrame& frame, typename Book::Record& rec, bool update_history,
+                Outcome& out, ContactSample* sample) {
+    const Particle& pi = s_.particles[c.i];
+    const bool wall = c.j < 0;
+    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(c.j)];
+    const int mj = wall ? s_.walls[static_cast<std::size_t>(-c.j - 1)].material : pj->material;
     const PairParameters& pp = s_.parameters(pi.material, mj);
     const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
     const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
-
-    auto& rec = book_.touch(i, j, frame.overlap, time, update_history);
 
     const ContactArms arms = contact_arms(frame, T::arms);
     const Vec3 zero = Vec3::Zero();
@@ -149,21 +304,29 @@ class Stepper {
         model_.evaluate(std::span<double, T::history_size>(rec.history),
                         tangential_input(frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update_history));
 
-    const Vec3 force = nr.f_total * frame.n + to.force;
-    pi.f += force;
-    if (!wall) pj->f -= force;
+    out.force = nr.f_total * frame.n + to.force;
     if constexpr (kUseRotation) {
       const Vec3 tor = frame.n.cross(to.force);
-      pi.t -= arms.torque_i * tor;
-      if (!wall) pj->t -= arms.torque_j * tor;
+      out.torque_i = arms.torque_i * tor;
+      if (!wall) out.torque_j = arms.torque_j * tor;
     }
-    book_.book(rec, i, j, frame, arms, nr, ts.kt, to, cv.vt, update_history);
+    out.ledger = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
+    if (sample) *sample = book_.sample(c.i, c.j, frame, nr, to);
   }
 
   Scene& s_;
   T model_;
-  ContactBook<T::history_size, F> book_;
+  Book book_;
   NeighborList neighbors_;
+  int threads_;
+  std::vector<Candidate> candidates_;  // pairs by (i, j), then (particle, wall) pairs
+  std::vector<std::uint8_t> state_;     // by candidate, this pass
+  std::vector<Outcome> outcome_;        // by candidate, this pass
+  std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
+  std::vector<std::size_t> incidence_start_;  // particle p's entries: [start[p], start[p + 1])
+  std::vector<std::uint32_t> incidence_;      // candidate k << 1, | 1 where p is its j
+  long pair_contacts_ = 0;
+  long wall_contacts_ = 0;
 };
 
 }  // namespace demv

@@ -13,6 +13,7 @@ set(DEMV_UNIT_TESTS
   test_neighbor_list
   test_particles_file
   test_domain
+  test_threads
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

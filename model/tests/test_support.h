@@ -37,8 +37,9 @@ class CapturingObserver : public StepObserver {
   Captured& c_;
 };
 
-inline Captured run_captured(const Case& c) {
+inline Captured run_captured(const Case& c, int threads = 1) {
   Scene s = make_scene(c);
+  s.threads = threads;
   Captured out;
   CapturingObserver obs(out);
   out.result = run_scene(s, c.contact.model, required_features(s, c.contact.model, true), obs);

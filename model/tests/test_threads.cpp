@@ -1,0 +1,87 @@
+// Threads (engine/stepper.h): a pile of spheres of two materials, with walls,
+// gravity, a periodic box, contacts that form and break, gives bitwise the
+// same particles, contact samples, episodes and energy ledger at every step
+// for 1, 2 and 3 threads, for every tangential model with history.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "test_support.h"
+
+namespace demv::testing {
+namespace {
+
+/// 300 spheres (R 0.4-0.6 mm) on a jittered lattice, thrown at each other and at
+/// the floor of a box periodic in x and y.
+std::string pile(const std::string& tangential) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-5e-5, 5e-5), speed(-0.3, 0.3), rad(4e-4, 6e-4);
+  std::string y = "name: pile\ntime: {dt: 5.0e-7, steps: 4000}\n"
+                  "materials:\n  glass: {youngs_modulus: 5.0e7, poisson_ratio: 0.25, density: 2500}\n"
+                  "  steel: {youngs_modulus: 2.0e8, poisson_ratio: 0.3, density: 7800}\n"
+                  "contact: {normal: hertz, tangential: " + tangential + ", restitution: 0.7, friction: 0.4}\n"
+                  "gravity: [0, 0, -9.81]\n"
+                  "walls:\n  - {point: [0, 0, 0], normal: [0, 0, 1], material: steel}\n"
+                  "domain: {lo: [0, 0, -0.001], hi: [0.0132, 0.0132, 0.05], periodic: [true, true, false]}\n"
+                  "particles:\n";
+  const double a = 1.32e-3;
+  for (int k = 0; k < 300; ++k) {
+    const int ix = k % 10, iy = (k / 10) % 10, iz = k / 100;
+    y += "  - {id: " + std::to_string(k + 1) + ", material: " + (k % 3 == 0 ? "steel" : "glass") +
+         ", radius: " + num(rad(rng)) + ", position: [" + num((ix + 0.5) * a + jitter(rng)) + ", " +
+         num((iy + 0.5) * a + jitter(rng)) + ", " + num(7.0e-4 + iz * a + jitter(rng)) + "], velocity: [" +
+         num(speed(rng)) + ", " + num(speed(rng)) + ", " + num(speed(rng) - 0.3) + "]}\n";
+  }
+  return y;
+}
+
+bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+
+class ThreadsGiveTheSameBits : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ThreadsGiveTheSameBits, AtEveryStep) {
+  const Case c = case_from(pile(GetParam()));
+  const Captured one = run_captured(c, 1);
+  ASSERT_GT(one.result.episodes.size(), 100u);  // contacts form ...
+  std::size_t ended = 0;
+  for (const ContactEpisode& e : one.result.episodes) ended += e.end_time >= 0.0 ? 1 : 0;
+  ASSERT_GT(ended, 20u);  // ... and break
+  for (const int threads : {2, 3}) {
+    const Captured many = run_captured(c, threads);
+    ASSERT_EQ(many.particles.size(), one.particles.size());
+    for (std::size_t k = 0; k < one.particles.size(); ++k) {
+      for (std::size_t p = 0; p < one.particles[k].size(); ++p) {
+        const Particle& a = one.particles[k][p];
+        const Particle& b = many.particles[k][p];
+        ASSERT_TRUE(same_bits(a.x, b.x) && same_bits(a.v, b.v) && same_bits(a.w, b.w) && same_bits(a.f, b.f) &&
+                    same_bits(a.t, b.t))
+            << threads << " threads, step " << k << ", particle " << a.id;
+      }
+      ASSERT_EQ(many.contacts[k].size(), one.contacts[k].size()) << threads << " threads, step " << k;
+      for (std::size_t q = 0; q < one.contacts[k].size(); ++q) {
+        ASSERT_EQ(many.contacts[k][q].i, one.contacts[k][q].i);
+        ASSERT_EQ(many.contacts[k][q].j, one.contacts[k][q].j);
+        ASSERT_TRUE(same_bits(many.contacts[k][q].fe, one.contacts[k][q].fe)) << threads << " threads, step " << k;
+      }
+      const auto ta = one.ledger[k].terms();
+      const auto tb = many.ledger[k].terms();
+      ASSERT_EQ(std::memcmp(ta.data(), tb.data(), sizeof(double) * ta.size()), 0) << threads << " threads, step " << k;
+    }
+    ASSERT_EQ(many.result.episodes.size(), one.result.episodes.size());
+    for (std::size_t e = 0; e < one.result.episodes.size(); ++e) {
+      EXPECT_EQ(many.result.episodes[e].i, one.result.episodes[e].i);
+      EXPECT_EQ(many.result.episodes[e].j, one.result.episodes[e].j);
+      EXPECT_EQ(many.result.episodes[e].end_time, one.result.episodes[e].end_time);
+      EXPECT_EQ(many.result.episodes[e].max_normal_force, one.result.episodes[e].max_normal_force);
+    }
+    EXPECT_EQ(many.result.performance.threads, threads);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ThreadsGiveTheSameBits,
+                         ::testing::Values("proposed", "liggghts_history", "lammps_mindlin_rescale_force"));
+
+}  // namespace
+}  // namespace demv::testing
