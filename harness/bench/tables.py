@@ -5,10 +5,17 @@ The physics of a run: contacts_mean (touching contacts, pair + wall, mean over s
 codes' from samples every K steps), coordination_final (2 x pair contacts / particles at step S),
 ke_final (translational kinetic energy at step S, J) and, when both final positions exist, the largest
 particle displacement difference from the LIGGGHTS run (1 rank) of the same scene, nearest image
-along the periodic axes. A run is marked CHECK when its contacts_mean differs from LIGGGHTS' by more
-than CONTACTS_TOLERANCE (relative) or a particle ends more than DISPLACEMENT_TOLERANCE x R away from
-where LIGGGHTS puts it (different tangential models do not give the same bed, but these bounds are
-far above what they change in a few thousand steps and far below what a missing force does).
+along the periodic axes. A run is marked CHECK when, against the LIGGGHTS run (1 rank) of the same
+scene and steps, its contacts_mean differs by more than CONTACTS_TOLERANCE (relative; LIGGGHTS' mean
+is over samples, the native one over every step), its final coordination by more than
+COORDINATION_TOLERANCE (relative, plus 0.01), its final kinetic energy by more than a factor
+KE_FACTOR either way, or a particle ends more than DISPLACEMENT_TOLERANCE x R away from where LIGGGHTS
+puts it. Different tangential models do not give the same bed, but these bounds are above what they
+change in a few thousand steps (measured on settled_bed_10k, 2000 steps, native proposed against
+LIGGGHTS: -0.12 % in mean contacts, +33 % in the final kinetic energy of the nearly still bed, 0.011 R
+in position; native liggghts_history: 3e-9 m, the kinetic energy to 5 digits) and below what a missing
+contact force does (the bed falls freely: 2.3 times the kinetic energy after 200 steps, 900 times
+after 2000).
 """
 import csv
 import json
@@ -31,7 +38,9 @@ CSV_FILE = "bench.csv"
 MD_FILE = "bench.md"
 FAILURES_FILE = "failures.json"
 RUNS_DIR = "runs"
-CONTACTS_TOLERANCE = 0.05
+CONTACTS_TOLERANCE = 0.10
+COORDINATION_TOLERANCE = 0.05
+KE_FACTOR = 3.0
 DISPLACEMENT_TOLERANCE = 0.1
 SCENE_SIZES = ["settled_bed_1k", "settled_bed_10k", "settled_bed_30k", "settled_bed_100k"]
 
@@ -168,18 +177,29 @@ def displacement_differences(out: Path, rows: List[dict]) -> Dict[tuple, float]:
 
 
 def physics_check(row, ref_row, dx, radius) -> str:
+    """'ok', or 'CHECK: ...' naming what differs from the LIGGGHTS run beyond the bounds above."""
     if ref_row is None:
         return ""
     problems = []
-    a, b = row["contacts_mean"], ref_row["contacts_mean"]
+
+    def compare(name, tolerance, floor=0.0):
+        a, b = float(row[name]), float(ref_row[name])
+        if not (math.isfinite(a) and math.isfinite(b)):
+            problems.append(f"{name} unknown")
+        elif abs(a - b) > tolerance * abs(b) + floor:
+            problems.append(f"{name} {a / b - 1:+.1%}" if b != 0 else f"{name} {a:.3g} vs 0")
+
+    compare("contacts_mean", CONTACTS_TOLERANCE)
+    compare("coordination_final", COORDINATION_TOLERANCE, 0.01)
+    a, b = float(row["ke_final"]), float(ref_row["ke_final"])
     if not (math.isfinite(a) and math.isfinite(b)):
-        problems.append("contacts unknown")
-    elif b > 0 and abs(a - b) / b > CONTACTS_TOLERANCE:
-        problems.append(f"contacts {a / b - 1:+.1%}")
+        problems.append("ke_final unknown")
+    elif not (b / KE_FACTOR <= a <= b * KE_FACTOR):
+        problems.append(f"ke_final x{a / b:.3g}" if b > 0 else f"ke_final {a:.3g} vs {b:.3g}")
+    if row["steps"] != ref_row["steps"]:
+        problems.append(f"{row['steps']} steps, LIGGGHTS {ref_row['steps']}")
     if dx is not None and math.isfinite(radius) and not dx <= DISPLACEMENT_TOLERANCE * radius:
         problems.append(f"displacement {dx / radius:.3g} R")
-    if not math.isfinite(row["ke_final"]):
-        problems.append("ke unknown")
     return "CHECK: " + ", ".join(problems) if problems else "ok"
 
 
@@ -306,9 +326,11 @@ def merge_failures(old: List[dict], new: List[dict], done_keys) -> List[dict]:
 
 def markdown(out: Path, rows: List[dict], failures: List[dict], scene_order: List[str], header: List[str]) -> str:
     lines = ["# demv benchmark", ""] + header + [""]
-    lines += ["## Runs", "", "One row per run: the fastest of its repeats. Physics beside the speed: a run whose "
-              f"contacts differ from LIGGGHTS' by more than {CONTACTS_TOLERANCE:.0%} or whose particles end more "
-              f"than {DISPLACEMENT_TOLERANCE:g} R from LIGGGHTS' is marked CHECK.", ""]
+    lines += ["## Runs", "", "One row per run: the fastest of its repeats. Physics beside the speed: a run is "
+              "marked CHECK when, against LIGGGHTS (1 rank) on the same scene, its mean contacts differ by more "
+              f"than {CONTACTS_TOLERANCE:.0%}, its final coordination by more than {COORDINATION_TOLERANCE:.0%} "
+              f"(+ 0.01), its final kinetic energy by more than a factor {KE_FACTOR:g}, or a particle ends more than "
+              f"{DISPLACEMENT_TOLERANCE:g} R from where LIGGGHTS puts it (harness/bench/tables.py).", ""]
     lines += run_table(out, rows) if rows else ["(no run completed)"]
     lines += [""] + ratio_tables(rows, scene_order) + [""]
     if failures:
@@ -329,5 +351,6 @@ def report_section(out: Path) -> Optional[str]:
         return None
     rows = sort_rows(rows, DEFAULT_SCENES)
     lines = [f"`harness bench` ({Path(out) / CSV_FILE}); the full tables with the notes: {Path(out) / MD_FILE}.", ""]
-    lines += run_table(out, rows) + [""] + ratio_tables(rows, DEFAULT_SCENES)
+    ratios = ["**Ratios.**" if line == "### Ratios" else line for line in ratio_tables(rows, DEFAULT_SCENES)]
+    lines += run_table(out, rows) + [""] + ratios  # the report's markdown blocks are tables and paragraphs
     return "\n".join(lines) + "\n"

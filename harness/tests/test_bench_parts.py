@@ -202,5 +202,22 @@ class Csv(unittest.TestCase):
         self.assertEqual(len(cs), 8)
 
 
+class PhysicsCheck(unittest.TestCase):
+    REF = {"contacts_mean": 24600.0, "coordination_final": 4.84, "ke_final": 2.3e-8, "steps": 2000}
+
+    def test_a_different_model_passes(self):
+        row = dict(self.REF, contacts_mean=24570.0, coordination_final=4.83, ke_final=3.1e-8)
+        self.assertEqual(tables.physics_check(row, self.REF, 1.1e-5, 1e-3), "ok")
+
+    def test_a_falling_bed_is_marked(self):
+        row = dict(self.REF, ke_final=2.0e-5)
+        self.assertTrue(tables.physics_check(row, self.REF, 1.9e-5, 1e-3).startswith("CHECK: ke_final"))
+        row = dict(self.REF, contacts_mean=20000.0, coordination_final=4.0)
+        check = tables.physics_check(row, self.REF, 2e-4, 1e-3)
+        for what in ("contacts_mean", "coordination_final", "displacement"):
+            self.assertIn(what, check)
+        self.assertIn("unknown", tables.physics_check(dict(self.REF, ke_final=math.nan), self.REF, None, 1e-3))
+
+
 if __name__ == "__main__":
     unittest.main()
