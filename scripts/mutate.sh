@@ -28,7 +28,7 @@ first_failure() {
   local mode=$1  # oracles | baselines
   if [ "$mode" = oracles ]; then
     if ! (cd "$work/build" && ctest -L unit -E '^python\.' -j"$(nproc)" > "$root/unit.log" 2>&1); then
-      echo "unit $(grep -m1 -oE '[0-9]+ - [A-Za-z0-9_./]+ \(Failed\)' "$root/unit.log" | sed 's/^[0-9]* - //; s/ (Failed)//')"
+      echo "unit $(grep -m1 -E '^[[:space:]]+[0-9]+ - .*\((Failed|SEGFAULT|Timeout|Exception|Subprocess aborted)\)' "$root/unit.log" | sed -E 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/')"
       return
     fi
   fi

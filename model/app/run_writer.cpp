@@ -1,10 +1,11 @@
 #include "run_writer.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 #include <sstream>
 #include <stdexcept>
-
-#include <sys/resource.h>
 
 #include "../engine/features.h"
 #include "json_writer.h"
@@ -23,11 +24,14 @@ fs::path temporary_name(const fs::path& final_path) {
 
 namespace {
 
-/// Peak resident memory of this process so far, MiB (getrusage: KiB on Linux).
+/// Peak resident memory of this process so far, MiB: VmHWM of /proc/self/status
+/// (kB), which, unlike getrusage, does not count the process that started it.
 double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::strtod(line.c_str() + 6, nullptr) / 1024.0;
+  return 0.0;
 }
 
 std::ofstream open_partial(const fs::path& dir, const char* name, const char* header) {

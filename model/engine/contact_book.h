@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -59,6 +60,13 @@ class ContactBook {
     double power_normal = 0.0;  // viscous power at the last full step
     double power_tangential = 0.0;
   };
+  /// What the ledger keeps of a contact between steps.
+  struct LedgerState {
+    Vec3 f_prev = Vec3::Zero();  // elastic tangential force at the last step's end
+    double kt_prev = 0.0;
+    PendingViscous pending;
+  };
+  struct NoLedgerState {};
 
  public:
   struct Record {
@@ -66,12 +74,10 @@ class ContactBook {
     std::size_t i = 0;
     long j = 0;  // particle index, or -1 - wall
     bool open = false;
-    Vec3 f_prev = Vec3::Zero();  // elastic tangential force at the last step's end
-    double kt_prev = 0.0;
     double last_overlap = 0.0;
     long seen = -1;  // pass in which the contact was last evaluated
     std::size_t episode = 0;
-    PendingViscous pending;
+    [[no_unique_address]] std::conditional_t<kUseLedger, LedgerState, NoLedgerState> ls;  // ledger only
   };
 
   explicit ContactBook(Scene& scene) : s_(scene) {}
@@ -170,12 +176,12 @@ class ContactBook {
       inc.pe_tangential = spring_energy(to.f_elastic, kt);
       inc.history_update = update_history;
       if (update_history) {
-        inc.coupling = coupling_increment(rec.f_prev.squaredNorm(), rec.kt_prev, kt);
+        inc.coupling = coupling_increment(rec.ls.f_prev.squaredNorm(), rec.ls.kt_prev, kt);
         inc.friction = friction_increment(to.f_start, to.f_elastic, vt, s_.dt, kt);
       }
-      rec.f_prev = to.f_elastic;
-      rec.kt_prev = kt;
-      PendingViscous& pv = rec.pending;
+      rec.ls.f_prev = to.f_elastic;
+      rec.ls.kt_prev = kt;
+      PendingViscous& pv = rec.ls.pending;
       pv.n = frame.n;
       pv.arms = arms;
       pv.f_normal = nr.f_damping;
@@ -243,10 +249,10 @@ class ContactBook {
       const std::size_t i = rec.i;
       const long j = rec.j;
       if constexpr (kUseLedger) {
-        const Vec3 du = s_.dt * tangential_velocity(i, j, rec.pending);
-        ledger_.lost_at_separation += spring_energy(rec.f_prev, rec.kt_prev) - 0.5 * rec.f_prev.dot(du);
-        ledger_.diss_normal += 0.5 * s_.dt * rec.pending.power_normal;
-        ledger_.diss_tangential += 0.5 * s_.dt * rec.pending.power_tangential;
+        const Vec3 du = s_.dt * tangential_velocity(i, j, rec.ls.pending);
+        ledger_.lost_at_separation += spring_energy(rec.ls.f_prev, rec.ls.kt_prev) - 0.5 * rec.ls.f_prev.dot(du);
+        ledger_.diss_normal += 0.5 * s_.dt * rec.ls.pending.power_normal;
+        ledger_.diss_tangential += 0.5 * s_.dt * rec.ls.pending.power_tangential;
       }
       episodes_[rec.episode].end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
       rec.open = false;
@@ -259,24 +265,27 @@ class ContactBook {
   /// Viscous power of this step's forces with the full-step velocities,
   /// integrated by the trapezoidal rule (nothing is booked at set-up).
   void book_viscous(bool setup) {
-    if constexpr (!kUseLedger) return;
-    const Vec3 zero = Vec3::Zero();
-    const double half_dt = 0.5 * s_.dt;
-    for (const std::int32_t slot : open_) {
-      Record& rec = at(slot);
-      const std::size_t i = rec.i;
-      const long j = rec.j;
-      PendingViscous& pv = rec.pending;
-      const Particle& pi = s_.particles[i];
-      const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
-      const double p_normal = -pv.f_normal * vr.dot(pv.n);
-      const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
-      if (!setup) {
-        ledger_.diss_normal += half_dt * (pv.power_normal + p_normal);
-        ledger_.diss_tangential += half_dt * (pv.power_tangential + p_tangential);
+    if constexpr (kUseLedger) {
+      const Vec3 zero = Vec3::Zero();
+      const double half_dt = 0.5 * s_.dt;
+      for (const std::int32_t slot : open_) {
+        Record& rec = at(slot);
+        const std::size_t i = rec.i;
+        const long j = rec.j;
+        PendingViscous& pv = rec.ls.pending;
+        const Particle& pi = s_.particles[i];
+        const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
+        const double p_normal = -pv.f_normal * vr.dot(pv.n);
+        const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
+        if (!setup) {
+          ledger_.diss_normal += half_dt * (pv.power_normal + p_normal);
+          ledger_.diss_tangential += half_dt * (pv.power_tangential + p_tangential);
+        }
+        pv.power_normal = p_normal;
+        pv.power_tangential = p_tangential;
       }
-      pv.power_normal = p_normal;
-      pv.power_tangential = p_tangential;
+    } else {
+      (void)setup;
     }
   }
 

@@ -23,10 +23,21 @@ struct Domain {
   bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
   double length(int k) const { return hi[k] - lo[k]; }
 
-  /// d reduced to its nearest periodic image.
+  /// d reduced to its nearest periodic image: d_k - L_k nearbyint(d_k / L_k),
+  /// with the common case |d_k| < L_k (two wrapped positions) done without
+  /// the division and the rounding call.
   Vec3 nearest(Vec3 d) const {
-    for (int k = 0; k < 3; ++k)
-      if (periodic[k]) d[k] -= length(k) * std::nearbyint(d[k] / length(k));
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic[k]) continue;
+      const double L = length(k);
+      const double half = 0.5 * L;
+      if (d[k] <= half && d[k] >= -half) continue;
+      if (d[k] < L && d[k] > -L) {
+        d[k] += d[k] > 0.0 ? -L : L;
+      } else {
+        d[k] -= L * std::nearbyint(d[k] / L);
+      }
+    }
     return d;
   }
 

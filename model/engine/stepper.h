@@ -36,6 +36,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -67,12 +68,13 @@ class Stepper {
     std::int32_t slot = Book::kNoRecord;  // its record in the book while it touches
   };
   enum : std::uint8_t { kApart = 0, kTouching = 1, kNew = 2 };
+  struct NoIncrement {};
   /// What an evaluated contact applies, kept until its particles sum it.
   struct Outcome {
     Vec3 force = Vec3::Zero();  // on i (minus on j)
     Vec3 torque_i = Vec3::Zero();
     Vec3 torque_j = Vec3::Zero();
-    typename Book::LedgerIncrement ledger;
+    [[no_unique_address]] std::conditional_t<kUseLedger, typename Book::LedgerIncrement, NoIncrement> ledger;
   };
 
  public:
@@ -168,6 +170,19 @@ class Stepper {
     return sphere_sphere_frame(pi.x, xj, pi.radius, pj.radius);
   }
 
+  /// True when candidate c is certainly apart, without a square root: its
+  /// centres are farther than (1 + 1e-12) (R_i + R_j), far beyond the rounding
+  /// of |d| (a closer pair goes through frame_of, which decides exactly).
+  bool certainly_apart(const Candidate& c) const {
+    if (c.j < 0) return false;
+    const auto& ps = s_.particles;
+    const Particle& pi = ps[c.i];
+    const Particle& pj = ps[static_cast<std::size_t>(c.j)];
+    const Vec3 d = kUsePeriodic ? s_.domain.nearest(pi.x - pj.x) : Vec3(pi.x - pj.x);
+    const double reach = (1.0 + 1e-12) * (pi.radius + pj.radius);
+    return d.squaredNorm() > reach * reach;
+  }
+
   void compute_forces(bool update_history, double time, bool want_samples) {
     book_.begin_pass();
     if (neighbors_.update(s_)) attach_candidates();
@@ -178,8 +193,12 @@ class Stepper {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::ptrdiff_t k = 0; k < nc; ++k) {
       const Candidate& c = candidates_[static_cast<std::size_t>(k)];
-      const ContactFrame frame = frame_of(c);
       std::uint8_t& state = state_[static_cast<std::size_t>(k)];
+      if (certainly_apart(c)) {
+        state = kApart;
+        continue;
+      }
+      const ContactFrame frame = frame_of(c);
       if (!(frame.overlap > 0.0)) {
         state = kApart;
       } else if (!book_.holds(c.slot, c.i, c.j)) {
@@ -310,7 +329,11 @@ class Stepper {
       out.torque_i = arms.torque_i * tor;
       if (!wall) out.torque_j = arms.torque_j * tor;
     }
-    out.ledger = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
+    if constexpr (kUseLedger) {
+      out.ledger = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
+    } else {
+      book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
+    }
     if (sample) *sample = book_.sample(c.i, c.j, frame, nr, to);
   }
 
