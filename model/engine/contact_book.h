@@ -59,6 +59,8 @@ class ContactBook {
     Vec3 f_tangential = Vec3::Zero();
     double power_normal = 0.0;  // viscous power at the last full step
     double power_tangential = 0.0;
+    double increment_normal = 0.0;  // this step's trapezoid, before it is summed
+    double increment_tangential = 0.0;
   };
   /// What the ledger keeps of a contact between steps.
   struct LedgerState {
@@ -238,6 +240,14 @@ class ContactBook {
   /// dropped, the spring energy it held booked as lost_at_separation.
   /// Particle velocities are those of the force evaluation (half step).
   void end_broken(double time) {
+    // most passes break nothing: look in parallel first (a flag, no sum)
+    const auto n_open = static_cast<std::ptrdiff_t>(open_.size());
+    const int threads = std::max(1, s_.threads);
+    bool any_broken = false;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : any_broken)
+    for (std::ptrdiff_t k = 0; k < n_open; ++k)
+      any_broken = any_broken || records_[static_cast<std::size_t>(open_[static_cast<std::size_t>(k)])].seen != pass_;
+    if (!any_broken) return;
     std::size_t kept = 0;
     for (std::size_t k = 0; k < open_.size(); ++k) {
       const std::int32_t slot = open_[k];
@@ -266,10 +276,14 @@ class ContactBook {
   /// integrated by the trapezoidal rule (nothing is booked at set-up).
   void book_viscous(bool setup) {
     if constexpr (kUseLedger) {
+      // each record's powers and increments in parallel, summed in order of first touch
       const Vec3 zero = Vec3::Zero();
       const double half_dt = 0.5 * s_.dt;
-      for (const std::int32_t slot : open_) {
-        Record& rec = at(slot);
+      const auto n_open = static_cast<std::ptrdiff_t>(open_.size());
+      const int threads = std::max(1, s_.threads);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+      for (std::ptrdiff_t k = 0; k < n_open; ++k) {
+        Record& rec = at(open_[static_cast<std::size_t>(k)]);
         const std::size_t i = rec.i;
         const long j = rec.j;
         PendingViscous& pv = rec.ls.pending;
@@ -277,12 +291,17 @@ class ContactBook {
         const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
         const double p_normal = -pv.f_normal * vr.dot(pv.n);
         const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
-        if (!setup) {
-          ledger_.diss_normal += half_dt * (pv.power_normal + p_normal);
-          ledger_.diss_tangential += half_dt * (pv.power_tangential + p_tangential);
-        }
+        pv.increment_normal = half_dt * (pv.power_normal + p_normal);
+        pv.increment_tangential = half_dt * (pv.power_tangential + p_tangential);
         pv.power_normal = p_normal;
         pv.power_tangential = p_tangential;
+      }
+      if (!setup) {
+        for (const std::int32_t slot : open_) {
+          const PendingViscous& pv = at(slot).ls.pending;
+          ledger_.diss_normal += pv.increment_normal;
+          ledger_.diss_tangential += pv.increment_tangential;
+        }
       }
     } else {
       (void)setup;

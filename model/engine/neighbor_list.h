@@ -47,9 +47,14 @@ class NeighborList {
  private:
   bool moved_beyond_half_skin(const Scene& s) const {
     const double limit2 = 0.25 * skin_ * skin_;
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-      if (s.domain.nearest(s.particles[i].x - x_built_[i]).squaredNorm() > limit2) return true;
-    return false;
+    const auto n = static_cast<std::ptrdiff_t>(s.particles.size());
+    const int threads = std::max(1, s.threads);
+    bool moved = false;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      moved = moved || s.domain.nearest(s.particles[static_cast<std::size_t>(i)].x - x_built_[static_cast<std::size_t>(i)])
+                               .squaredNorm() > limit2;
+    return moved;
   }
 
   static std::int64_t cell_key(std::int64_t cx, std::int64_t cy, std::int64_t cz) {

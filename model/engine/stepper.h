@@ -30,6 +30,7 @@
 // the feature set F (features.h); what F leaves out is not compiled.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -137,8 +138,16 @@ class Stepper {
   /// Periodic axes: back into the box; bounded axes: leaving is an error.
   void keep_in_domain(long step) {
     if (!s_.domain.bounded) return;
-    for (Particle& p : s_.particles) {
+    bool out = false;
+    auto& ps = s_.particles;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(|| : out)
+    for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
+      Particle& p = ps[static_cast<std::size_t>(k)];
       if constexpr (kUsePeriodic) s_.domain.wrap(p.x);
+      out = out || s_.domain.outside(p.x) >= 0;
+    }
+    if (!out) return;
+    for (const Particle& p : ps) {  // the first particle outside, by index
       if (const int k = s_.domain.outside(p.x); k >= 0)
         throw std::runtime_error("particle " + std::to_string(p.id) + " left the domain through its " +
                                  std::string(p.x[k] < s_.domain.lo[k] ? "lower" : "upper") + " " +
@@ -190,7 +199,10 @@ class Stepper {
     if (want_samples) samples_.resize(candidates_.size());
 
     // 1. every candidate whose record is open, in parallel
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    long pairs = 0, walls = 0;
+    bool any_new = false;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
+    reduction(+ : pairs, walls) reduction(|| : any_new)
     for (std::ptrdiff_t k = 0; k < nc; ++k) {
       const Candidate& c = candidates_[static_cast<std::size_t>(k)];
       std::uint8_t& state = state_[static_cast<std::size_t>(k)];
@@ -203,8 +215,10 @@ class Stepper {
         state = kApart;
       } else if (!book_.holds(c.slot, c.i, c.j)) {
         state = kNew;
+        any_new = true;
       } else {
         state = kTouching;
+        ++(c.j < 0 ? walls : pairs);
         auto& rec = book_.at(c.slot);
         book_.mark(rec, frame.overlap);
         interact(c, frame, rec, update_history, outcome_[static_cast<std::size_t>(k)],
@@ -213,9 +227,10 @@ class Stepper {
     }
 
     // 2. in candidate order: new contacts open their record, the ledger adds up
-    pair_contacts_ = 0;
-    wall_contacts_ = 0;
-    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    pair_contacts_ = pairs;
+    wall_contacts_ = walls;
+    const bool in_order = any_new || kUseLedger || want_samples;
+    for (std::size_t k = 0; in_order && k < candidates_.size(); ++k) {
       if (state_[k] == kApart) continue;
       Candidate& c = candidates_[k];
       if (state_[k] == kNew) {
@@ -225,8 +240,8 @@ class Stepper {
         book_.mark(rec, frame.overlap);
         interact(c, frame, rec, update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
         state_[k] = kTouching;
+        ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
       }
-      ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
       if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
       if (want_samples) book_.add_sample(samples_[k]);
     }
