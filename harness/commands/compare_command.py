@@ -20,10 +20,10 @@ from harness.verification.case import run_case
 
 def register(sub):
     p = sub.add_parser("compare", help="run a case through codes and models and diff them", description=__doc__)
-    p.add_argument("case", type=Path)
-    p.add_argument("--codes", default="native,liggghts,lammps")
+    p.add_argument("case", type=Path, help="the case file")
+    p.add_argument("--codes", default="native,liggghts,lammps", help="comma-separated codes (default: all three)")
     p.add_argument("--models", default=None, help="comma-separated tangential models (default: all)")
-    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--out", type=Path, required=True, help="output folder: the runs and the diff tables")
     p.set_defaults(func=run)
 
 

@@ -32,7 +32,7 @@ COLUMNS = [("x", "x", 9, ".2e"), ("v", "v", 9, ".2e"), ("w", "w", 9, ".2e"),
 
 def register(sub):
     p = sub.add_parser("replicas", help="native replicas against the reference codes", description=__doc__)
-    p.add_argument("cases", nargs="*", type=Path)
+    p.add_argument("cases", nargs="*", type=Path, help="case files (default: every case that declares oracles.cross_code)")
     p.add_argument("--pair", action="append", default=[], metavar="CODE:MODEL",
                    help="only these pairs (default: the case's oracles.cross_code.replicas)")
     p.add_argument("--check", action="store_true", help="exit 1 when a pair misses its tolerance")

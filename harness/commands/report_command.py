@@ -29,12 +29,15 @@ DEFAULT_RUNS = paths.REPO / "runs" / "report"
 
 def register(sub):
     p = sub.add_parser("report", help="run every case and write the comparison report", description=__doc__)
-    p.add_argument("cases", nargs="*", type=Path)
-    p.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    p.add_argument("cases", nargs="*", type=Path, help="case files (default: every case in cases/)")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help="report folder (default reports/latest)")
     p.add_argument("--runs", type=Path, default=DEFAULT_RUNS, help="where the runs are kept")
-    p.add_argument("--sweeps", type=Path, default=paths.REPO / "runs" / "sweep")
-    p.add_argument("--stability", type=Path, default=paths.REPO / "runs" / "stability")
-    p.add_argument("--bench", type=Path, default=paths.REPO / "runs" / "bench")
+    p.add_argument("--sweeps", type=Path, default=paths.REPO / "runs" / "sweep",
+                   help="harness sweep outputs to include (default runs/sweep)")
+    p.add_argument("--stability", type=Path, default=paths.REPO / "runs" / "stability",
+                   help="harness stability outputs to include (default runs/stability)")
+    p.add_argument("--bench", type=Path, default=paths.REPO / "runs" / "bench",
+                   help="harness bench output to include (default runs/bench)")
     p.set_defaults(func=run)
 
 

@@ -48,7 +48,7 @@ SHORT = {"accurate": "A", "inaccurate": "i", "energy_growth": "E", "non_finite":
 def register(sub):
     p = add_parser(sub, "stability", "critical time step: predicted and observed, per code and model", __doc__,
                    "runs/stability")
-    p.add_argument("cases", nargs="*", type=Path)
+    p.add_argument("cases", nargs="*", type=Path, help="case files (default: the families and cases of --families)")
     p.add_argument("--families", type=Path, default=FAMILIES_FILE, help=f"default {FAMILIES_FILE}")
     p.add_argument("--reference-stop", type=int, default=2,
                    help="reference codes: stop a ladder after this many consecutive unstable rungs (0: never)")

@@ -69,11 +69,12 @@ CHECK_FACTOR = 10000.0               # its error estimate
 def register(sub):
     p = add_parser(sub, "sweep", "error against run time over a time-step sweep (work-precision)", __doc__,
                    "runs/sweep/<case name>")
-    p.add_argument("case", type=Path)
+    p.add_argument("case", type=Path, help="the case file")
     p.add_argument("--points", type=int, default=DEFAULT_POINTS, help=f"dt values (>= 8; default {DEFAULT_POINTS})")
     p.add_argument("--repeats", type=int, default=DEFAULT_REPEATS,
                    help=f"timing repeats, the minimum is kept (default {DEFAULT_REPEATS})")
-    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
+                   help="overrides one field of the case in every run (repeatable)")
     p.add_argument("--keep-runs", action="store_true", help="keep every run directory under DIR/runs")
     p.set_defaults(func=run)
 

@@ -41,7 +41,7 @@ def impact_numbers(run):
         out["max_overlap_over_R"] = o["max_overlap"] / radius
     if "max_normal_force" in o and e0:
         out["max_normal_force_R_over_E0"] = o["max_normal_force"] * radius / e0
-    out["contact_episodes"] = float(len(run.summary.get("contacts") or []))
+    out["contact_episodes"] = float(run.summary.get("contact_episodes", len(run.summary.get("contacts") or [])))
     return out
 
 

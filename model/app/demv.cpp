@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <iostream>
 #include <iterator>
+#include <map>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,46 @@ constexpr const char* kUsage =
     "              [--wall-seconds S] [--code-version TEXT]   a reference run's dumps -> the native outputs\n"
     "  demv law < QUERY.json   the normal slot at given contact states (law_query.h)\n"
     "  demv models [--json]   the tangential models: history, friction limit, offered by\n";
+
+/// `demv COMMAND --help`: what the command does and every argument.
+const std::map<std::string, std::string> kCommandHelp = {
+    {"run",
+     "demv run CASE.yaml [--set key.path=value ...] [--out DIR] [--threads N]\n"
+     "  Runs the case with its tangential model and writes trajectory.csv, contacts.csv, energy.csv,\n"
+     "  summary.json (and final.csv with output.final) into DIR.\n"
+     "  CASE.yaml        the case file (cases/README.md: every field, unit, default and range)\n"
+     "  --set K=V        overrides one field of the case, e.g. --set contact.tangential=proposed,\n"
+     "                   --set time.dt=1e-8 (repeatable; V is YAML)\n"
+     "  --out DIR        output folder (default runs/NAME, NAME the case's name)\n"
+     "  --threads N      OpenMP threads, 1 to 1024 (default 1); the results are bitwise the same for every N\n"},
+    {"suite",
+     "demv suite [--out DIR] CASE.yaml ...\n"
+     "  Runs every case with every native tangential model and prints the energy closure table.\n"
+     "  --out DIR        output folder (default runs/suite): DIR/CASE/MODEL\n"},
+    {"resolve",
+     "demv resolve CASE.yaml [--set key.path=value ...]\n"
+     "  Prints the validated case with its derived numbers (effective radii, masses, moduli, stiffnesses) as JSON.\n"
+     "  --set K=V        overrides one field, as for demv run\n"},
+    {"replay",
+     "demv replay CASE.yaml --code liggghts|lammps --steps FILE --out DIR [--set ...] [--wall-seconds S]\n"
+     "            [--code-version TEXT]\n"
+     "  Replays a reference code's dumps (a steps file, model/app/replay.h) through the kernel and writes the\n"
+     "  native output files; harness run --code liggghts|lammps calls it.\n"
+     "  --code C         the code that wrote the dumps\n"
+     "  --steps FILE     the steps file\n"
+     "  --out DIR        output folder\n"
+     "  --set K=V        overrides one field of the case (the same as the reference run's)\n"
+     "  --wall-seconds S the reference run's time, recorded in summary.json\n"
+     "  --code-version T the reference code's version, recorded in summary.json\n"},
+    {"law",
+     "demv law < QUERY.json\n"
+     "  Answers a JSON query of the normal slot at given contact states (model/app/law_query.h): k_n, S_n,\n"
+     "  gamma_n, the force and the potential, for the harness' analytical checks.\n"},
+    {"models",
+     "demv models [--json]\n"
+     "  Lists the tangential models: history, friction limit, which reference codes offer them.\n"
+     "  --json           the same as JSON\n"},
+};
 
 int usage_error(const std::string& why) {
   std::cerr << "demv: " << why << "\n" << kUsage;
@@ -100,6 +142,7 @@ int cmd_run(const std::vector<std::string>& args) {
     std::printf("  E0 = %.6g J, max|residual|/E0 = %.3e, lost_at_separation/E0 = %.3e\n", e0,
                 r.energy.max_abs_residual / std::fabs(e0), r.result.final_ledger.lost_at_separation / std::fabs(e0));
   }
+  for (const std::string& w : run_warnings(c, r.result, r.energy)) std::cerr << "demv: warning: " << w << "\n";
   return 0;
 }
 
@@ -189,6 +232,13 @@ int main(int argc, char** argv) {
   if (args.empty()) return usage_error("no command");
   const std::string cmd = args.front();
   args.erase(args.begin());
+  if (const auto help = kCommandHelp.find(cmd);
+      help != kCommandHelp.end() && std::find_if(args.begin(), args.end(), [](const std::string& x) {
+                                      return x == "--help" || x == "-h";
+                                    }) != args.end()) {
+    std::cout << help->second;
+    return 0;
+  }
   try {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "suite") return cmd_suite(args);

@@ -1,6 +1,9 @@
 #include "run_writer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -158,6 +161,19 @@ void RunWriter::abandon() {
     fs::remove(temporary_name(dir_ / name), ignored);
 }
 
+std::vector<std::string> run_warnings(const Case& c, const RunResult& result, const EnergySummary& energy) {
+  std::vector<std::string> out;
+  if (result.ledger && std::fabs(energy.max_abs_residual) > kResidualWarningFraction * std::fabs(energy.e0)) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s: the energy residual reaches %.3g of E0 (above %.3g): the time step %.4g s is too large for "
+                  "this case or the model creates or loses energy; try a smaller time.dt",
+                  c.name.c_str(), energy.max_abs_residual / std::fabs(energy.e0), kResidualWarningFraction, c.dt);
+    out.emplace_back(buf);
+  }
+  return out;
+}
+
 std::string summary_json(const Case& c, const RunResult& result, const EnergySummary& energy, double wall_seconds,
                          const CodeProvenance* code) {
   JsonWriter j;
@@ -193,9 +209,12 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
   j.integer(c.steps);
   j.key("wall_seconds");
   j.number(wall_seconds);
+  j.key("contact_episodes");
+  j.integer(static_cast<long>(result.episodes.size()));
   j.key("contacts");
   j.begin_array();
-  for (const ContactEpisode& e : result.episodes) {
+  const std::size_t listed = std::min(result.episodes.size(), kMaxListedEpisodes);
+  for (const ContactEpisode& e : std::span<const ContactEpisode>(result.episodes.data(), listed)) {
     j.begin_object();
     j.key("i");
     j.integer(e.i);
@@ -233,6 +252,10 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
     j.number(l.total() - energy.e0);
     j.end_object();
   }
+  j.key("warnings");
+  j.begin_array();
+  for (const std::string& w : run_warnings(c, result, energy)) j.string(w);
+  j.end_array();
   if (!code) {
     const RunPerformance& p = result.performance;
     j.key("performance");

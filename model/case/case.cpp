@@ -502,6 +502,9 @@ int Case::material_index(const std::string& n) const {
   return -1;
 }
 
+/// The case from its YAML tree (overrides applied): every field read and validated.
+Case read_case(const YAML::Node& root, const std::string& file);
+
 Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
@@ -510,8 +513,31 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     throw CaseError(file + ":" + std::to_string(e.mark.line + 1), "", "malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw CaseError(file, "", "a case file must be a YAML mapping (see cases/README.md)");
-  for (const auto& o : overrides) apply_override(root, file, o);
+  // an error in an override, or in a field an override set, names the --set argument
+  const auto blame_override = [&](const CaseError& e, const std::string& assignment) {
+    return CaseError("--set '" + assignment + "'", e.field(), e.problem() + " (case file " + file + ")");
+  };
+  for (const auto& o : overrides) {
+    try {
+      apply_override(root, file, o);
+    } catch (const CaseError& e) {
+      throw blame_override(e, o);
+    }
+  }
+  try {
+    return read_case(root, file);
+  } catch (const CaseError& e) {
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {  // the last override of a field wins
+      const std::string path = o->substr(0, o->find('='));
+      const std::string& f = e.field();
+      if (!path.empty() && f.rfind(path, 0) == 0 && (f.size() == path.size() || f[path.size()] == '.'))
+        throw blame_override(e, *o);
+    }
+    throw;
+  }
+}
 
+Case read_case(const YAML::Node& root, const std::string& file) {
   const Reader rd(file);
   rd.check_keys(root, "", kTopKeys);
   Case c;

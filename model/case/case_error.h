@@ -10,7 +10,16 @@ namespace demv {
 class CaseError : public std::runtime_error {
  public:
   CaseError(const std::string& file, const std::string& field, const std::string& problem)
-      : std::runtime_error(file + ": " + (field.empty() ? std::string() : "field '" + field + "': ") + problem) {}
+      : std::runtime_error(file + ": " + (field.empty() ? std::string() : "field '" + field + "': ") + problem),
+        file_(file),
+        field_(field),
+        problem_(problem) {}
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string file_, field_, problem_;
 };
 
 }  // namespace demv

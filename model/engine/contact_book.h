@@ -54,13 +54,11 @@ class ContactBook {
 
   struct PendingViscous {
     Vec3 n = Vec3::Zero();
-    ContactArms arms;
+    double arm_i = 0.0, arm_j = 0.0;  // radii in the relative rotational velocity
     double f_normal = 0.0;  // applied normal damping force along n
     Vec3 f_tangential = Vec3::Zero();
     double power_normal = 0.0;  // viscous power at the last full step
     double power_tangential = 0.0;
-    double increment_normal = 0.0;  // this step's trapezoid, before it is summed
-    double increment_tangential = 0.0;
   };
   /// What the ledger keeps of a contact between steps.
   struct LedgerState {
@@ -77,7 +75,6 @@ class ContactBook {
     long j = 0;  // particle index, or -1 - wall
     bool open = false;
     double last_overlap = 0.0;
-    long seen = -1;  // pass in which the contact was last evaluated
     std::size_t episode = 0;
     [[no_unique_address]] std::conditional_t<kUseLedger, LedgerState, NoLedgerState> ls;  // ledger only
   };
@@ -113,9 +110,11 @@ class ContactBook {
     } else {
       slot = static_cast<std::int32_t>(records_.size());
       records_.emplace_back();
+      seen_.push_back(-1);
     }
     Record& rec = records_[static_cast<std::size_t>(slot)];
     rec = Record{};
+    seen_[static_cast<std::size_t>(slot)] = -1;
     rec.i = i;
     rec.j = j;
     rec.open = true;
@@ -133,10 +132,10 @@ class ContactBook {
     return slot;
   }
 
-  /// The contact is evaluated in this pass (thread-safe: touches `rec` only).
-  void mark(Record& rec, double overlap) const {
-    rec.seen = pass_;
-    rec.last_overlap = overlap;
+  /// The contact in `slot` is evaluated in this pass (thread-safe: touches its own entries only).
+  void mark(std::int32_t slot, double overlap) {
+    records_[static_cast<std::size_t>(slot)].last_overlap = overlap;
+    seen_[static_cast<std::size_t>(slot)] = pass_;
   }
 
   /// The record of contact (i, j), found by its pair (j < 0: wall -1 - j),
@@ -144,9 +143,8 @@ class ContactBook {
   Record& touch(std::size_t i, long j, double overlap, double time, bool update_history) {
     auto [it, inserted] = keyed_.try_emplace(key(i, j), kNoRecord);
     if (inserted) it->second = open(i, j, time, update_history);
-    Record& rec = at(it->second);
-    mark(rec, overlap);
-    return rec;
+    mark(it->second, overlap);
+    return at(it->second);
   }
 
   /// Calls fn(slot, i, j) for every open record, in order of first touch.
@@ -185,7 +183,8 @@ class ContactBook {
       rec.ls.kt_prev = kt;
       PendingViscous& pv = rec.ls.pending;
       pv.n = frame.n;
-      pv.arms = arms;
+      pv.arm_i = arms.velocity_i;
+      pv.arm_j = arms.velocity_j;
       pv.f_normal = nr.f_damping;
       pv.f_tangential = to.f_viscous;
     } else {
@@ -246,13 +245,13 @@ class ContactBook {
     bool any_broken = false;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : any_broken)
     for (std::ptrdiff_t k = 0; k < n_open; ++k)
-      any_broken = any_broken || records_[static_cast<std::size_t>(open_[static_cast<std::size_t>(k)])].seen != pass_;
+      any_broken = any_broken || seen_[static_cast<std::size_t>(open_[static_cast<std::size_t>(k)])] != pass_;
     if (!any_broken) return;
     std::size_t kept = 0;
     for (std::size_t k = 0; k < open_.size(); ++k) {
       const std::int32_t slot = open_[k];
       Record& rec = at(slot);
-      if (rec.seen == pass_) {
+      if (seen_[static_cast<std::size_t>(slot)] == pass_) {
         open_[kept++] = slot;
         continue;
       }
@@ -281,6 +280,7 @@ class ContactBook {
       const double half_dt = 0.5 * s_.dt;
       const auto n_open = static_cast<std::ptrdiff_t>(open_.size());
       const int threads = std::max(1, s_.threads);
+      viscous_increments_.resize(open_.size());
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
       for (std::ptrdiff_t k = 0; k < n_open; ++k) {
         Record& rec = at(open_[static_cast<std::size_t>(k)]);
@@ -291,16 +291,15 @@ class ContactBook {
         const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
         const double p_normal = -pv.f_normal * vr.dot(pv.n);
         const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
-        pv.increment_normal = half_dt * (pv.power_normal + p_normal);
-        pv.increment_tangential = half_dt * (pv.power_tangential + p_tangential);
+        viscous_increments_[static_cast<std::size_t>(k)] = {half_dt * (pv.power_normal + p_normal),
+                                                            half_dt * (pv.power_tangential + p_tangential)};
         pv.power_normal = p_normal;
         pv.power_tangential = p_tangential;
       }
       if (!setup) {
-        for (const std::int32_t slot : open_) {
-          const PendingViscous& pv = at(slot).ls.pending;
-          ledger_.diss_normal += pv.increment_normal;
-          ledger_.diss_tangential += pv.increment_tangential;
+        for (const auto& [normal, tangential] : viscous_increments_) {
+          ledger_.diss_normal += normal;
+          ledger_.diss_tangential += tangential;
         }
       }
     } else {
@@ -377,12 +376,14 @@ class ContactBook {
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
     const Vec3 vr = pi.v - (wall ? zero : pj->v);
     Vec3 wr = zero;
-    if constexpr (kUseRotation) wr = pv.arms.velocity_i * pi.w + (wall ? zero : Vec3(pv.arms.velocity_j * pj->w));
+    if constexpr (kUseRotation) wr = pv.arm_i * pi.w + (wall ? zero : Vec3(pv.arm_j * pj->w));
     return (vr - vr.dot(pv.n) * pv.n) - wr.cross(pv.n);
   }
 
   Scene& s_;
   std::vector<Record> records_;                            // by slot
+  std::vector<long> seen_;                                 // by slot: the pass that last evaluated it
+  std::vector<std::pair<double, double>> viscous_increments_;  // by open record: this step's trapezoids
   std::vector<std::int32_t> free_;                         // slots of closed records, reused last-in first-out
   std::vector<std::int32_t> open_;                         // slots of the open records, in order of first touch
   std::unordered_map<std::uint64_t, std::int32_t> keyed_;  // (i, j) -> slot, for `touch` only

@@ -219,9 +219,8 @@ class Stepper {
       } else {
         state = kTouching;
         ++(c.j < 0 ? walls : pairs);
-        auto& rec = book_.at(c.slot);
-        book_.mark(rec, frame.overlap);
-        interact(c, frame, rec, update_history, outcome_[static_cast<std::size_t>(k)],
+        book_.mark(c.slot, frame.overlap);
+        interact(c, frame, book_.at(c.slot), update_history, outcome_[static_cast<std::size_t>(k)],
                  want_samples ? &samples_[static_cast<std::size_t>(k)] : nullptr);
       }
     }
@@ -236,9 +235,8 @@ class Stepper {
       if (state_[k] == kNew) {
         const ContactFrame frame = frame_of(c);
         c.slot = book_.open(c.i, c.j, time, update_history);
-        auto& rec = book_.at(c.slot);
-        book_.mark(rec, frame.overlap);
-        interact(c, frame, rec, update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
+        book_.mark(c.slot, frame.overlap);
+        interact(c, frame, book_.at(c.slot), update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
         state_[k] = kTouching;
         ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
       }

@@ -47,7 +47,14 @@ TEST_P(BadInput, IsRejectedWithAClearMessage) {
     FAIL() << b.label << ": accepted";
   } catch (const CaseError& e) {
     const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("cases/bad.yaml", 0), 0u) << msg;
+    // names the file, or the --set argument that set the field, and then the file
+    bool names_a_set = false;
+    for (const auto& o : b.overrides) names_a_set = names_a_set || msg.rfind("--set '" + o + "'", 0) == 0;
+    if (names_a_set) {
+      EXPECT_NE(msg.find("(case file cases/bad.yaml)"), std::string::npos) << msg;
+    } else {
+      EXPECT_EQ(msg.rfind("cases/bad.yaml", 0), 0u) << msg;
+    }
     for (const auto& m : b.must_mention) EXPECT_NE(msg.find(m), std::string::npos) << "'" << m << "' not in: " << msg;
   }
 }
@@ -100,6 +107,17 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"vector_of_two", replaced("position: [-0.0011, 0, 0]", "position: [-0.0011, 0]"), {},
             {"particles.0.position", "3 numbers"}}),
     [](const auto& param_info) { return std::string(param_info.param.label); });
+
+TEST(BadSet, TheErrorNamesTheSetArgument) {
+  for (const std::string o : {"time.dt=abc", "time.dtx=1", "contact.tangential=foo", "contact.restitution=2"}) {
+    try {
+      parse_case(kGood, "cases/bad.yaml", {o});
+      FAIL() << o << ": accepted";
+    } catch (const CaseError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("--set '" + o + "': ", 0), 0u) << e.what();
+    }
+  }
+}
 
 TEST(GoodInput, TheBaseCaseIsAccepted) {
   const Case c = parse_case(kGood, "cases/good.yaml");
