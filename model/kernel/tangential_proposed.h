@@ -10,6 +10,7 @@
 //        slip inside step  |F_e| < F_lim:  lambda from slip_fraction.h,
 //                          F_e += lambda dF_e (|F_e| = F_lim, direction of the onset)
 //        slip from start   |F_e| >= F_lim: lambda = 0, F_e <- F_lim F_e / |F_e|
+//   (norms are compared as squares, |F|^2 <= F_lim^2 with F_lim >= 0: the same test without a square root)
 //      coulomb_check = total (the draft's pathological variant): the trial
 //        total force T = F_e + dF_e + F_v is checked; on slip the total sits at
 //        the limit, F_t = F_lim T / |T|, and the spring is reset to F_t - F_v.
@@ -56,11 +57,11 @@ struct ProposedTangential : MindlinStiffness {
  private:
   static void evaluate_elastic_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
     const Vec3 trial = out.f_start + df;
-    if (trial.norm() <= f_lim) {
+    if (trial.squaredNorm() <= f_lim * f_lim) {
       out.state = SlipState::stick;
       out.lambda = 1.0;
       out.f_elastic = trial;
-    } else if (out.f_start.norm() < f_lim) {
+    } else if (out.f_start.squaredNorm() < f_lim * f_lim) {
       out.state = SlipState::slip_inside_step;
       out.lambda = slip_fraction(out.f_start, df, f_lim);
       out.f_elastic = out.f_start + out.lambda * df;
@@ -76,7 +77,7 @@ struct ProposedTangential : MindlinStiffness {
   static void evaluate_total_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
     const Vec3 trial = out.f_start + df + fv;
     out.f_viscous = fv;
-    if (trial.norm() <= f_lim) {
+    if (trial.squaredNorm() <= f_lim * f_lim) {
       out.state = SlipState::stick;
       out.lambda = 1.0;
       out.f_elastic = out.f_start + df;
@@ -84,7 +85,7 @@ struct ProposedTangential : MindlinStiffness {
       return;
     }
     const Vec3 start_total = out.f_start + fv;
-    if (start_total.norm() < f_lim) {
+    if (start_total.squaredNorm() < f_lim * f_lim) {
       out.state = SlipState::slip_inside_step;
       out.lambda = slip_fraction(start_total, df, f_lim);
     } else {
