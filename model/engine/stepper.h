@@ -41,6 +41,10 @@
 #include <unordered_map>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
 #include "../kernel/tangential_stiffness.h"
@@ -121,6 +125,14 @@ class Stepper {
   }
 
  private:
+  static std::size_t thread_index() {
+#ifdef _OPENMP
+    return static_cast<std::size_t>(omp_get_thread_num());
+#else
+    return 0;
+#endif
+  }
+
   std::ptrdiff_t particle_count() const { return static_cast<std::ptrdiff_t>(s_.particles.size()); }
 
   void initial_integrate() {
@@ -198,11 +210,14 @@ class Stepper {
     const auto nc = static_cast<std::ptrdiff_t>(candidates_.size());
     if (want_samples) samples_.resize(candidates_.size());
 
-    // 1. every candidate whose record is open, in parallel
+    // 1. every candidate whose record is open, in parallel; new contacts noted
     long pairs = 0, walls = 0;
-    bool any_new = false;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) \
-    reduction(+ : pairs, walls) reduction(|| : any_new)
+    fresh_.resize(static_cast<std::size_t>(threads_));
+    for (auto& f : fresh_) f.clear();
+#pragma omp parallel num_threads(threads_) if (threads_ > 1)
+    {
+    std::vector<std::size_t>& fresh = fresh_[thread_index()];
+#pragma omp for schedule(static) reduction(+ : pairs, walls)
     for (std::ptrdiff_t k = 0; k < nc; ++k) {
       const Candidate& c = candidates_[static_cast<std::size_t>(k)];
       std::uint8_t& state = state_[static_cast<std::size_t>(k)];
@@ -215,7 +230,7 @@ class Stepper {
         state = kApart;
       } else if (!book_.holds(c.slot, c.i, c.j)) {
         state = kNew;
-        any_new = true;
+        fresh.push_back(static_cast<std::size_t>(k));
       } else {
         state = kTouching;
         ++(c.j < 0 ? walls : pairs);
@@ -224,24 +239,34 @@ class Stepper {
                  want_samples ? &samples_[static_cast<std::size_t>(k)] : nullptr);
       }
     }
+    }
 
     // 2. in candidate order: new contacts open their record, the ledger adds up
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
-    const bool in_order = any_new || kUseLedger || want_samples;
-    for (std::size_t k = 0; in_order && k < candidates_.size(); ++k) {
-      if (state_[k] == kApart) continue;
+    const auto open_new = [&](std::size_t k) {
       Candidate& c = candidates_[k];
-      if (state_[k] == kNew) {
-        const ContactFrame frame = frame_of(c);
-        c.slot = book_.open(c.i, c.j, time, update_history);
-        book_.mark(c.slot, frame.overlap);
-        interact(c, frame, book_.at(c.slot), update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
-        state_[k] = kTouching;
-        ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
+      const ContactFrame frame = frame_of(c);
+      c.slot = book_.open(c.i, c.j, time, update_history);
+      book_.mark(c.slot, frame.overlap);
+      interact(c, frame, book_.at(c.slot), update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
+      state_[k] = kTouching;
+      ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
+    };
+    if (kUseLedger || want_samples) {
+      for (std::size_t k = 0; k < candidates_.size(); ++k) {
+        if (state_[k] == kApart) continue;
+        if (state_[k] == kNew) open_new(k);
+        if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
+        if (want_samples) book_.add_sample(samples_[k]);
       }
-      if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
-      if (want_samples) book_.add_sample(samples_[k]);
+    } else {
+      // only the new ones; each thread noted its own in increasing order over its
+      // block of candidates, the blocks in thread order: sorted, sorted again for certainty
+      fresh_all_.clear();
+      for (const auto& f : fresh_) fresh_all_.insert(fresh_all_.end(), f.begin(), f.end());
+      std::sort(fresh_all_.begin(), fresh_all_.end());
+      for (const std::size_t k : fresh_all_) open_new(k);
     }
     book_.end_broken(time);
 
@@ -361,6 +386,8 @@ class Stepper {
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
   std::vector<std::size_t> incidence_start_;  // particle p's entries: [start[p], start[p + 1])
   std::vector<std::uint32_t> incidence_;      // candidate k << 1, | 1 where p is its j
+  std::vector<std::vector<std::size_t>> fresh_;  // by thread: new contacts of the pass
+  std::vector<std::size_t> fresh_all_;
   long pair_contacts_ = 0;
   long wall_contacts_ = 0;
 };
