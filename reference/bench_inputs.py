@@ -25,6 +25,7 @@ from typing import List, Tuple
 
 from harness.core.errors import HarnessError
 
+from . import liggghts_input
 from .input_common import axis_plane, gravity_magnitude
 from .parameter_mapping import lammps_mapping, liggghts_mapping, num
 
@@ -131,14 +132,7 @@ def liggghts(case, steps: int, thermo_every: int) -> Tuple[str, str]:
     lines += ["atom_style granular", "atom_modify map array", f"boundary {boundary}", "newton off",
               "communicate single vel yes", "processors * 1 1", f"read_data {DATA_FILE}",
               f"neighbor {num(skin_of(case))} bin", "neigh_modify delay 0 every 1 check yes", ""]
-    k = 1
-    for name, values in mapping.per_type.items():
-        lines.append(f"fix m{k} all property/global {name} peratomtype " + " ".join(num(v) for v in values))
-        k += 1
-    for name, mat in mapping.per_type_pair.items():
-        flat = " ".join(num(mat[i][j]) for i in range(nt) for j in range(nt))
-        lines.append(f"fix m{k} all property/global {name} peratomtypepair {nt} {flat}")
-        k += 1
+    lines += liggghts_input.material_fixes(mapping)
     lines += [f"pair_style gran {model} {settings}", "pair_coeff * *", f"timestep {num(case.dt)}"]
     for w in case.walls:
         plane = axis_plane(w)

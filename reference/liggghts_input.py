@@ -28,19 +28,23 @@ def atom_columns(case):
     return cols
 
 
+def material_fixes(mapping):
+    """The `fix property/global` lines of the materials, per atom type and per type pair."""
+    nt = len(mapping.types)
+    lines = []
+    for name, values in mapping.per_type.items():
+        lines.append(f"fix m{len(lines) + 1} all property/global {name} peratomtype " + " ".join(num(v) for v in values))
+    for name, mat in mapping.per_type_pair.items():
+        flat = " ".join(num(mat[i][j]) for i in range(nt) for j in range(nt))
+        lines.append(f"fix m{len(lines) + 1} all property/global {name} peratomtypepair {nt} {flat}")
+    return lines
+
+
 def script(case, mapping) -> str:
     nt = len(mapping.types)
     settings = " ".join(f"{k} {v}" for k, v in mapping.settings)
     model = f"model {mapping.model} tangential history"
-    contact = ["# materials and contact parameters (parameter_mapping.py)"]
-    k = 1
-    for name, values in mapping.per_type.items():
-        contact.append(f"fix m{k} all property/global {name} peratomtype " + " ".join(num(v) for v in values))
-        k += 1
-    for name, mat in mapping.per_type_pair.items():
-        flat = " ".join(num(mat[i][j]) for i in range(nt) for j in range(nt))
-        contact.append(f"fix m{k} all property/global {name} peratomtypepair {nt} {flat}")
-        k += 1
+    contact = ["# materials and contact parameters (parameter_mapping.py)"] + material_fixes(mapping)
     contact += [f"pair_style gran {model} {settings}", "pair_coeff * *"]
     walls = ["# walls: primitive planes, the force of the step stored per atom (store_force)"] if case.walls else []
     for w in case.walls:
