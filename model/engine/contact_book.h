@@ -342,10 +342,12 @@ class ContactBook {
     return r;
   }
 
- private:
+  /// One number per contact (i, j) (j < 0: wall -1 - j), for maps from contacts.
   static std::uint64_t key(std::size_t i, long j) {
     return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(static_cast<std::int32_t>(j));
   }
+
+ private:
 
   /// Overlap of pair (i, j) `back` steps earlier, from x(t - back dt) = x(t) - back dt v
   /// (exact one step back while v holds the half-step velocity of force time).

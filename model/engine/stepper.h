@@ -179,29 +179,24 @@ class Stepper {
     }
   }
 
-  ContactFrame frame_of(const Candidate& c) const {
+  /// The frame of candidate c into `frame`; false, without a square root, when
+  /// the pair is certainly apart: centres farther than (1 + 1e-12) (R_i + R_j),
+  /// far beyond the rounding of |d| (a closer pair gets its frame, whose overlap
+  /// decides exactly).
+  bool frame_unless_apart(const Candidate& c, ContactFrame& frame) const {
     const auto& ps = s_.particles;
     const Particle& pi = ps[c.i];
     if (c.j < 0) {
       const Wall& w = s_.walls[static_cast<std::size_t>(-c.j - 1)];
-      return sphere_plane_frame(pi.x, pi.radius, w.point, w.normal);
+      frame = sphere_plane_frame(pi.x, pi.radius, w.point, w.normal);
+      return true;
     }
-    const Particle& pj = ps[static_cast<std::size_t>(c.j)];
-    const Vec3 xj = kUsePeriodic ? Vec3(pi.x - s_.domain.nearest(pi.x - pj.x)) : pj.x;
-    return sphere_sphere_frame(pi.x, xj, pi.radius, pj.radius);
-  }
-
-  /// True when candidate c is certainly apart, without a square root: its
-  /// centres are farther than (1 + 1e-12) (R_i + R_j), far beyond the rounding
-  /// of |d| (a closer pair goes through frame_of, which decides exactly).
-  bool certainly_apart(const Candidate& c) const {
-    if (c.j < 0) return false;
-    const auto& ps = s_.particles;
-    const Particle& pi = ps[c.i];
     const Particle& pj = ps[static_cast<std::size_t>(c.j)];
     const Vec3 d = kUsePeriodic ? s_.domain.nearest(pi.x - pj.x) : Vec3(pi.x - pj.x);
     const double reach = (1.0 + 1e-12) * (pi.radius + pj.radius);
-    return d.squaredNorm() > reach * reach;
+    if (d.squaredNorm() > reach * reach) return false;
+    frame = sphere_sphere_frame(pi.x, kUsePeriodic ? Vec3(pi.x - d) : pj.x, pi.radius, pj.radius);
+    return true;
   }
 
   void compute_forces(bool update_history, double time, bool want_samples) {
@@ -221,12 +216,8 @@ class Stepper {
     for (std::ptrdiff_t k = 0; k < nc; ++k) {
       const Candidate& c = candidates_[static_cast<std::size_t>(k)];
       std::uint8_t& state = state_[static_cast<std::size_t>(k)];
-      if (certainly_apart(c)) {
-        state = kApart;
-        continue;
-      }
-      const ContactFrame frame = frame_of(c);
-      if (!(frame.overlap > 0.0)) {
+      ContactFrame frame;
+      if (!frame_unless_apart(c, frame) || !(frame.overlap > 0.0)) {
         state = kApart;
       } else if (!book_.holds(c.slot, c.i, c.j)) {
         state = kNew;
@@ -244,29 +235,29 @@ class Stepper {
     // 2. in candidate order: new contacts open their record, the ledger adds up
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
-    const auto open_new = [&](std::size_t k) {
+    // the new ones, in candidate order: each thread noted its own in increasing
+    // order over its block of candidates, the blocks in thread order (sorted
+    // again for certainty)
+    fresh_all_.clear();
+    for (const auto& f : fresh_) fresh_all_.insert(fresh_all_.end(), f.begin(), f.end());
+    std::sort(fresh_all_.begin(), fresh_all_.end());
+    for (const std::size_t k : fresh_all_) {
       Candidate& c = candidates_[k];
-      const ContactFrame frame = frame_of(c);
+      ContactFrame frame;
+      frame_unless_apart(c, frame);
       c.slot = book_.open(c.i, c.j, time, update_history);
       book_.mark(c.slot, frame.overlap);
       interact(c, frame, book_.at(c.slot), update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
       state_[k] = kTouching;
       ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
-    };
+    }
+    // then the sums, in candidate order (the new ones' among them)
     if (kUseLedger || want_samples) {
       for (std::size_t k = 0; k < candidates_.size(); ++k) {
         if (state_[k] == kApart) continue;
-        if (state_[k] == kNew) open_new(k);
         if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
         if (want_samples) book_.add_sample(samples_[k]);
       }
-    } else {
-      // only the new ones; each thread noted its own in increasing order over its
-      // block of candidates, the blocks in thread order: sorted, sorted again for certainty
-      fresh_all_.clear();
-      for (const auto& f : fresh_) fresh_all_.insert(fresh_all_.end(), f.begin(), f.end());
-      std::sort(fresh_all_.begin(), fresh_all_.end());
-      for (const std::size_t k : fresh_all_) open_new(k);
     }
     book_.end_broken(time);
 
@@ -303,9 +294,9 @@ class Stepper {
   void attach_candidates() {
     std::unordered_map<std::uint64_t, std::int32_t> open;
     open.reserve(2 * candidates_.size() + 16);
-    book_.for_each_open([&](std::int32_t slot, std::size_t i, long j) { open.emplace(pair_key(i, j), slot); });
+    book_.for_each_open([&](std::int32_t slot, std::size_t i, long j) { open.emplace(Book::key(i, j), slot); });
     const auto find = [&](std::size_t i, long j) {
-      const auto it = open.find(pair_key(i, j));
+      const auto it = open.find(Book::key(i, j));
       return it == open.end() ? Book::kNoRecord : it->second;
     };
     candidates_.clear();
@@ -332,10 +323,6 @@ class Stepper {
       incidence_[fill[c.i]++] = static_cast<std::uint32_t>(k << 1);
       if (c.j >= 0) incidence_[fill[static_cast<std::size_t>(c.j)]++] = static_cast<std::uint32_t>((k << 1) | 1u);
     }
-  }
-
-  static std::uint64_t pair_key(std::size_t i, long j) {
-    return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(static_cast<std::int32_t>(j));
   }
 
   /// Evaluate the contact (normal slot, then tangential model) into its
