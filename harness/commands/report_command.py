@@ -1,14 +1,18 @@
-"""`harness report [CASE.yaml ...] [--out reports/latest] [--runs DIR] [--sweeps DIR] [--stability DIR]`
+"""`harness report [CASE.yaml ...] [--out reports/latest] [--runs DIR] [--sweeps DIR] [--stability DIR] [--bench DIR]`
 
 Runs every case with every code and model, checks its oracles and baseline,
 and writes the comparison report: reports/latest/index.html and report.md,
-with PNG figures beside them (the HTML works offline). A summary table first
-(every case, every code and model: pass or fail against its oracles, the
-energy each loses without a mechanism), then per case: trajectories overlaid,
-the energy terms stacked, the residual over time, the tangential force against
-the friction limit, and the diff tables. Work-precision and stability sections
-are added from the sweep and stability outputs when they exist, a performance
-section from runs/bench/bench.csv (`harness bench`) when it exists.
+with PNG figures beside them (the HTML works offline).
+
+In order: what was run (date, commit, machine, the codes' versions); the key
+findings, written from the data (harness/report/findings.py); the case x model
+matrices (verdict, energy residual, replica agreement); every case, folded
+(trajectories of every particle, the energy terms stacked, the residual on a
+log axis, the tangential force against the friction limit, the oracles'
+checks, the observables, the differences between runs); then the studies:
+work-precision (from --sweeps), stability (from --stability) and performance
+(from --bench, `harness bench`). A study section whose outputs are missing
+says which command produces them. How to read it: docs/reading-the-report.md.
 """
 import shutil
 from pathlib import Path
@@ -18,9 +22,10 @@ from harness.bench import tables as bench_tables
 from harness.core import models as registry
 from harness.core import paths
 from harness.execution.case_runs import print_progress
-from harness.report import plots
-from harness.report.report_writer import Report
-from harness.report.tables import diff_rows, friction_limit_of, observable_rows, summary_rows
+from harness.report import findings, matrices, plots, provenance
+from harness.report.digest import digest
+from harness.report.report_writer import Report, slug
+from harness.report.tables import diff_rows, friction_limit_of, observable_rows
 from harness.verification.case import run_case
 
 DEFAULT_OUT = paths.REPO / "reports" / "latest"
@@ -31,11 +36,11 @@ def register(sub):
     p = sub.add_parser("report", help="run every case and write the comparison report", description=__doc__)
     p.add_argument("cases", nargs="*", type=Path, help="case files (default: every case in cases/)")
     p.add_argument("--out", type=Path, default=DEFAULT_OUT, help="report folder (default reports/latest)")
-    p.add_argument("--runs", type=Path, default=DEFAULT_RUNS, help="where the runs are kept")
+    p.add_argument("--runs", type=Path, default=DEFAULT_RUNS, help="where the runs are kept (default runs/report)")
     p.add_argument("--sweeps", type=Path, default=paths.REPO / "runs" / "sweep",
-                   help="harness sweep outputs to include (default runs/sweep)")
+                   help="harness sweep outputs to include, one folder per case (default runs/sweep)")
     p.add_argument("--stability", type=Path, default=paths.REPO / "runs" / "stability",
-                   help="harness stability outputs to include (default runs/stability)")
+                   help="harness stability output to include (default runs/stability)")
     p.add_argument("--bench", type=Path, default=paths.REPO / "runs" / "bench",
                    help="harness bench output to include (default runs/bench)")
     p.set_defaults(func=run)
@@ -53,16 +58,42 @@ def featured(labels):
     return shown, stacks
 
 
+CAPTIONS = {
+    "trajectories": "Velocity and spin of each particle against time, every featured run overlaid (solid: the "
+                    "native engine; dashed: a reference code, in the colour of its native replica). A replica "
+                    "hides under its code's curve; the models part in the tangential components during contact.",
+    "residual": "|residual| / E0 on a log axis: the energy a run creates or loses without a booked mechanism "
+                "(model/MODEL.md, the energy ledger). About 1e-16 is round-off; a closing model stays orders "
+                "below the stock models' percent-level jump at separation. Runs without a ledger are absent.",
+    "friction_limit": "|F_t| of the first contact against time; dotted, in the same colour: that model's "
+                      "friction limit. Where the solid curve meets the dotted one, the contact slides.",
+}
+
+
+def _caption(name, label=""):
+    if name.startswith("energy_"):
+        return (f"Energy ledger of `{label}`, each term over E0, stacked: kinetic and rotational energy, the "
+                "springs' potential energy, what damping and friction dissipated. The dashed total stays at 1 "
+                "while the balance closes.")
+    return CAPTIONS.get(name, name.replace("_", " "))
+
+
 def case_figures(result, fig_dir):
+    """[(path, caption)] of a case's figures."""
     runs = {k: v for k, v in result.runs.items() if not isinstance(v, str)}
+    if not runs:
+        return []
     shown, stacks = featured(list(runs))
     mu = float(result.resolved["friction"])
-    figs = [plots.trajectories([runs[label] for label in shown], fig_dir / "trajectories.png")]
+    figs = [(plots.trajectories([runs[label] for label in shown], fig_dir / "trajectories.png"),
+             _caption("trajectories"))]
     for label in stacks:
-        figs.append(plots.energy_stack(runs[label], fig_dir / f"energy_{label.replace(':', '_')}.png"))
-    figs.append(plots.residuals(list(runs.values()), fig_dir / "residual.png"))
+        f = plots.energy_stack(runs[label], fig_dir / f"energy_{label.replace(':', '_')}.png")
+        figs.append((f, _caption("energy_", label)))
+    figs.append((plots.residuals(list(runs.values()), fig_dir / "residual.png"), _caption("residual")))
     limits = {label: friction_limit_of(label, mu) for label in runs}
-    figs.append(plots.friction_limit([runs[label] for label in shown], fig_dir / "friction_limit.png", limits))
+    figs.append((plots.friction_limit([runs[label] for label in shown], fig_dir / "friction_limit.png", limits),
+                 _caption("friction_limit")))
     return figs
 
 
@@ -72,70 +103,137 @@ def run(args):
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
-    report = Report("demv verification report")
-    summary, sections = [], []
+    results, digests, figures = [], [], []
     for n, case in enumerate(cases, 1):
         print_progress(f"[{n}/{len(cases)}] {case.name}")
         result = run_case(case, args.runs / case.stem, progress=print_progress)
-        summary += summary_rows(result)
         fig_dir = out / case.stem
         fig_dir.mkdir(parents=True, exist_ok=True)
-        sections.append((result, case_figures(result, fig_dir)))
-    report.heading("Summary", 2)
-    report.paragraph("Every case with every code and model. Verdict: against the case's oracles (analytical, "
-                     "energy closure, cross-code; cases/*.yaml `oracles`). Energy without a mechanism: "
-                     "max and final |residual| and lost_at_separation, over E0 (MODEL.md §5).")
-    report.table(["case", "run", "verdict", "max abs residual / E0", "final residual / E0",
-                  "lost at separation / E0", "failed checks"], summary)
-    _extra_sections(report, args, out)
-    for result, figs in sections:
-        c = result.resolved["case"]
-        report.heading(result.case.stem, 2)
-        report.paragraph(str(c.get("description", "")))
-        report.paragraph(f"dt = {result.resolved['dt']:.3g} s, {result.resolved['steps']} steps. Case verdict: "
-                         f"**{'PASS' if result.passed else 'FAIL'}**.")
-        if result.checks:
-            report.table(["oracle", "run", "quantity", "value", "expected", "tolerance", "verdict"],
-                         [[ch.oracle, ch.run, ch.quantity, f"{ch.value:.6g}", f"{ch.expected:.6g}",
-                           f"{ch.tolerance:.3g}", ch.verdict + (f" ({ch.known_deviation})" if ch.known_deviation
-                                                               else "")]
-                          for ch in result.checks])
-        for m in result.baseline_messages:
-            report.paragraph("FAIL baseline: " + m)
-        for f in figs:
-            report.image(f.relative_to(out), f.stem.replace("_", " "))
-        head, rows = observable_rows(result)
-        report.heading("Post-collision observables", 3)
-        report.table(head, rows)
-        head, rows = diff_rows(result)
-        report.heading("Differences between runs (relative, one comparator)", 3)
-        report.table(head, rows)
+        results.append(result)
+        digests.append(digest(result))
+        figures.append(case_figures(result, fig_dir))
+    report = Report("demv verification report")
+    report.paragraph(" ".join(provenance.lines(results)), cls="provenance")
+    anchors = {d.case: f"case-{slug(d.case)}" for d in digests}
+    _key_findings(report, args, digests)
+    _matrices(report, digests, anchors)
+    report.heading("Cases", 2, anchor="cases")
+    report.paragraph(f"{len(results)} cases, each folded: open one for its figures and tables. The case files "
+                     "and what each field means: `cases/README.md`; one line per case: `docs/cases.md`.")
+    for result, dg, figs in zip(results, digests, figures):
+        _case_section(report, result, dg, figs, anchors[dg.case], out)
+    _studies(report, args, out)
     report.write(out)
     print(f"report: {out / 'index.html'} and {out / 'report.md'}")
     return 0
 
 
-def _extra_sections(report, args, out):
-    """Work-precision, stability and performance sections from their outputs, when present."""
-    if args.sweeps.exists() and any(args.sweeps.iterdir()):
-        report.heading("Work-precision", 2)
-        for d in sorted(p for p in args.sweeps.iterdir() if p.is_dir()):
-            report.heading(d.name, 3)
-            report.markdown(work_precision.summary_markdown(d))
-            for f in work_precision.make_figures(d):
-                dest = out / "work_precision" / d.name / Path(f).name
-                dest.parent.mkdir(parents=True, exist_ok=True)
-                shutil.copy(f, dest)
-                report.image(dest.relative_to(out), Path(f).stem)
-    if args.stability.exists() and any(args.stability.iterdir()):
-        report.heading("Stability", 2)
+def _key_findings(report, args, digests):
+    report.heading("Key findings", 2, anchor="key-findings")
+    failing = [f"`{d.case}` {label}" for d in digests for label, r in d.runs.items() if r.verdict in ("FAIL", "ERROR")]
+    verdicts = (f"**Verdicts:** {sum(len(d.runs) for d in digests)} runs on {len(digests)} cases; "
+                + (f"{len(failing)} fail or did not run: " + ", ".join(failing[:12]) + (" ..." if len(failing) > 12
+                                                                                          else "")
+                   if failing else "none fails its oracles")
+                + " (the [matrices](#matrices)).")
+    report.bullets([findings.energy_headline(digests), findings.replica_headline(digests),
+                    findings.stability_headline(args.stability), findings.efficiency_headline(args.sweeps),
+                    verdicts], cls="findings")
+    report.paragraph(f"Written from this report's data (harness/report/findings.py). A model closes the energy "
+                     f"balance when its largest |residual|/E0 over every case stays below "
+                     f"{findings.CLOSES_BELOW:g}; a final residual above that is energy created, below its "
+                     "negative energy lost without a mechanism. How to read the report: "
+                     "`docs/reading-the-report.md`.", cls="legend")
+    for title, (head, rows) in (("Energy balance per native model", findings.energy_table(digests)),
+                                ("Replica agreement per reference code and model", findings.replica_table(digests)),
+                                ("Stability limits per code and model", findings.stability_table(args.stability)),
+                                ("Most efficient run at each accuracy", findings.efficiency_table(args.sweeps))):
+        if rows:
+            report.paragraph(f"**{title}**")
+            report.table(head, rows)
+
+
+def _matrices(report, digests, anchors):
+    report.heading("Matrices", 2, anchor="matrices")
+    report.paragraph(matrices.LEGEND, cls="legend")
+    for make in (matrices.verdicts, matrices.residuals, matrices.replica_agreement):
+        h, md = make(digests, anchors)
+        report.raw(h, md)
+
+
+def _case_section(report, result, dg, figs, anchor, out):
+    c = result.resolved["case"]
+    verdict = "PASS" if result.passed else "FAIL"
+    report.open_details(f"{result.case.stem} ({verdict})", anchor)
+    report.paragraph(str(c.get("description", "")))
+    report.paragraph(f"dt = {result.resolved['dt']:.3g} s, {result.resolved['steps']} steps. Case verdict: "
+                     f"**{verdict}**.")
+    for label, e in result.run_errors.items():
+        report.paragraph(f"ERROR {label}: {e.splitlines()[0][:300] if e else 'failed'}")
+    if result.checks:
+        report.table(["oracle", "run", "quantity", "value", "expected", "tolerance", "verdict"],
+                     [[ch.oracle, ch.run, ch.quantity, f"{ch.value:.6g}", f"{ch.expected:.6g}",
+                       f"{ch.tolerance:.3g}", ch.verdict + (f" ({ch.known_deviation})" if ch.known_deviation
+                                                           else "")]
+                      for ch in result.checks])
+    for m in result.baseline_messages:
+        report.paragraph("FAIL baseline: " + m)
+    for f, caption in figs:
+        report.image(Path(f).relative_to(out), caption)
+    if dg.runs and any(not isinstance(r, str) for r in result.runs.values()):
+        head, rows = observable_rows(result)
+        report.heading("Post-collision observables", 4, anchor=f"{anchor}-observables")
+        report.table(head, rows)
+        head, rows = diff_rows(result, dg.diffs)
+        report.heading("Differences between runs (relative, one comparator with a floor)", 4,
+                       anchor=f"{anchor}-differences")
+        report.table(head, rows)
+    report.close_details()
+
+
+def _studies(report, args, out):
+    """Work-precision, stability and performance sections: always the first two (saying how to produce
+    them when their outputs are missing), performance when runs/bench exists."""
+    report.heading("Work-precision", 2, anchor="work-precision")
+    sweeps = sorted(p for p in args.sweeps.iterdir() if p.is_dir() and (p / "sweep.csv").exists()) \
+        if args.sweeps.exists() else []
+    if not sweeps:
+        report.paragraph("No sweep output in `" + str(args.sweeps) + "`: `build/bin/harness sweep CASE.yaml` "
+                         "writes one (the main job runs a small one; `DEMV_FULL=1` the full ones).")
+    for d in sweeps:
+        report.heading(d.name, 3, anchor=f"work-precision-{d.name}", toc=True)
+        report.markdown(work_precision.summary_markdown(d))
+        for f in work_precision.make_figures(d):
+            dest = out / "work_precision" / d.name / Path(f).name
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(f, dest)
+            report.image(dest.relative_to(out), _study_caption(Path(f).stem, d.name))
+    report.heading("Stability", 2, anchor="stability")
+    if args.stability.exists() and (args.stability / "stability.csv").exists():
         report.markdown(stability.summary_markdown(args.stability))
         for f in stability.make_maps(args.stability):
             dest = out / "stability" / Path(f).name
             dest.parent.mkdir(parents=True, exist_ok=True)
             shutil.copy(f, dest)
-            report.image(dest.relative_to(out), Path(f).stem)
+            report.image(dest.relative_to(out), _study_caption(Path(f).stem))
+    else:
+        report.paragraph("No stability output in `" + str(args.stability) + "`: `build/bin/harness stability` "
+                         "writes one (the main job runs a small one; `DEMV_FULL=1` the full study).")
     bench = bench_tables.report_section(args.bench)
     if bench:
-        report.heading("Performance", 2)
+        report.heading("Performance", 2, anchor="performance")
         report.markdown(bench)
+
+
+def _study_caption(stem, case=""):
+    if stem.startswith("wp_"):
+        return (f"Work-precision on `{case}`, {stem[3:].replace('_', ' ')}: error against the fine reference "
+                "(log) against run time (log), one curve per code and model over the time-step sweep; lower "
+                "left is better, and a curve's slope is its order.")
+    if stem.startswith("dt_"):
+        return (f"Error against dt/t_c on `{case}`, {stem[3:].replace('_', ' ')} (log-log): the slope is the "
+                "order of convergence; a plateau is the error floor of the model against its own fine run.")
+    if stem.startswith("map_"):
+        return (f"Stability map of `{stem[4:].replace('__', ':')}`: each run's class over dt/t_c (log) and the "
+                "swept parameter; the lines are the predicted critical time steps.")
+    return stem.replace("_", " ")

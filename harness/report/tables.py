@@ -3,6 +3,7 @@ from harness.analysis.diff import diff_runs
 from harness.analysis.observables import impact_observables
 from harness.core import models as registry
 from harness.core.errors import HarnessError
+from harness.report.digest import comparison_pairs
 from harness.verification.numbers import energy_numbers
 
 #: the registry's friction_limit formulas, as functions of mu and the normal force
@@ -56,21 +57,17 @@ def observable_rows(result):
     return ["run"] + keys, rows
 
 
-def diff_rows(result):
+def diff_rows(result, diffs=None):
+    """The differences table: native replica against each reference run, then native:proposed against every
+    other run. `diffs` maps (a, b) to diff_runs(a, b) when already computed (harness/report/digest.py)."""
     runs = {k: v for k, v in result.runs.items() if not isinstance(v, str)}
-    pairs = []
-    for label in runs:
-        code, model = label.split(":", 1)
-        if code != "native" and f"native:{model}" in runs:
-            pairs.append((f"native:{model}", label))
-    if "native:proposed" in runs:
-        pairs += [("native:proposed", label) for label in runs if label != "native:proposed"]
+    pairs = comparison_pairs(list(runs))
     cols = ["max_rel_x", "max_rel_v", "max_rel_w", "max_rel_fn", "max_rel_ft", "final_rel_v", "final_rel_w",
             "obs_normal_restitution", "obs_rebound_angle_deg", "obs_spin_i", "obs_contact_duration",
             "max_rel_residual"]
     rows = []
     for a, b in pairs:
-        d = diff_runs(runs[a], runs[b])
+        d = diffs[(a, b)] if diffs and (a, b) in diffs else diff_runs(runs[a], runs[b])
         rows.append([a, b] + [_fmt(d.get(c), ".2e") for c in cols] +
                     ["yes" if d["contact_steps_equal"] else "no", "yes" if d["interpolated"] else "no"])
     return ["a", "b"] + cols + ["contact steps equal", "interpolated"], rows
