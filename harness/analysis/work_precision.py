@@ -119,11 +119,15 @@ def analytical_values(case, prediction):
     vals, basis = {"energy_residual": 0.0}, {"energy_residual": "exact: 0"}
     p = case.pair(*lead["materials"])
     r_eff, m_eff, v = lead["r_eff"], lead["m_eff"], lead["impact_speed"]
+    undamped = case.restitution >= 1.0 if p.damping == "liggghts" else p.damping_coefficient == 0.0
     if p.normal == "hertz":
-        h = analytical.hertz_impact(r_eff, m_eff, p.youngs_eff, v)
-        for k in ("max_overlap", "max_normal_force", "contact_duration"):
-            vals[k] = h[k]
-            basis[k] = "Hertz, undamped"
+        # the damped Hertz impact has no closed form: against the undamped overlap, force and duration a
+        # damped case would show its damping as a plateau a reader takes for a model error
+        if undamped:
+            h = analytical.hertz_impact(r_eff, m_eff, p.youngs_eff, v)
+            for k in ("max_overlap", "max_normal_force", "contact_duration"):
+                vals[k] = h[k]
+                basis[k] = "Hertz, undamped"
         if p.damping == "liggghts":
             vals["normal_restitution"] = case.restitution
             basis["normal_restitution"] = "e (design value of the liggghts damping)"

@@ -170,14 +170,6 @@ def _case_section(report, result, dg, figs, anchor, out):
                      f"**{verdict}**.")
     for label, e in result.run_errors.items():
         report.paragraph(f"ERROR {label}: {e.splitlines()[0][:300] if e else 'failed'}")
-    if result.checks:
-        report.table(["oracle", "run", "quantity", "value", "expected", "tolerance", "verdict"],
-                     [[ch.oracle, ch.run, ch.quantity, f"{ch.value:.6g}", f"{ch.expected:.6g}",
-                       f"{ch.tolerance:.3g}", ch.verdict + (f" ({ch.known_deviation})" if ch.known_deviation
-                                                           else "")]
-                      for ch in result.checks])
-    for m in result.baseline_messages:
-        report.paragraph("FAIL baseline: " + m)
     for f, caption in figs:
         report.image(Path(f).relative_to(out), caption)
     if dg.runs and any(not isinstance(r, str) for r in result.runs.values()):
@@ -188,6 +180,17 @@ def _case_section(report, result, dg, figs, anchor, out):
         report.heading("Differences between runs (relative, one comparator with a floor)", 4,
                        anchor=f"{anchor}-differences")
         report.table(head, rows)
+    if result.checks:
+        failed = sum(not ch.ok for ch in result.checks)
+        known = sum(bool(ch.known_deviation) and ch.ok for ch in result.checks)
+        report.open_details(f"{result.case.stem}: the {len(result.checks)} oracle checks ({failed} failed, "
+                            f"{known} known deviations)", f"{anchor}-checks", in_toc=False)
+        report.table(["oracle", "run", "quantity", "value", "expected", "tolerance", "verdict"],
+                     [[ch.oracle, ch.run, ch.quantity, f"{ch.value:.6g}", f"{ch.expected:.6g}",
+                       f"{ch.tolerance:.3g}", ch.verdict + (f" ({ch.known_deviation})" if ch.known_deviation
+                                                           else "")]
+                      for ch in result.checks])
+        report.close_details()
     report.close_details()
 
 

@@ -28,7 +28,7 @@ details{border:1px solid #ccc;border-radius:4px;margin:0.5em 0;padding:0.2em 0.8
 details>summary{cursor:pointer;font-weight:bold;padding:0.3em 0}
 .provenance{font-size:12px;color:#333;background:#fafafa;border:1px solid #ddd;padding:0.4em 0.8em}
 .findings li{margin:0.3em 0}
-table.matrix td{text-align:center;min-width:5.5em}table.matrix td.rowhead{text-align:left;white-space:nowrap}
+table.matrix td{text-align:center;min-width:3.6em}table.matrix th{font-size:11px}table.matrix td.rowhead{text-align:left;white-space:nowrap}
 .legend{font-size:12px;color:#444}
 """
 
@@ -73,10 +73,11 @@ class Report:
         self.html.append(f'<h{level} id="{a}">{html.escape(text)}</h{level}>')
         return a
 
-    def open_details(self, summary, anchor, opened=False):
+    def open_details(self, summary, anchor, opened=False, in_toc=True):
         """A folding block (a case); its id is in the table of contents as a sub-entry. Returns the id."""
         a = self.anchor(anchor)
-        self.toc.append((a, summary, 3))
+        if in_toc:
+            self.toc.append((a, summary, 3))
         self.md += [f"### {summary}", ""]
         self.html.append(f'<details id="{a}"{" open" if opened else ""}><summary>{html.escape(summary)}</summary>')
         return a
