@@ -271,8 +271,11 @@ def check_offered(code, case, keywords):
     if why:
         others = [c for c in registry.REFERENCE_CODES if c != code and
                   registry.model(case.tangential).offered(c, normal)] if case.tangential in registry.names() else []
-        raise HarnessError(f"{why}; with normal: {normal} it offers contact.tangential="
-                           f"{', '.join(registry.offered(code, normal)) or 'nothing'}: run the case with --code "
+        offered = registry.offered(code, pair)
+        hint = (f"add --set contact.tangential={offered[0]} to run {code}'s "
+                + (f"model (it offers {', '.join(offered)})" if len(offered) > 1 else "model")
+                if offered else f"{code} offers no tangential model with normal: {normal}")
+        raise HarnessError(f"{why} with normal: {normal}; {hint}, or run {case.tangential} with --code "
                            + " or --code ".join(["native"] + others))
     if case.tangential not in keywords:
         raise HarnessError(f"the model registry says {code} offers {case.tangential}, but reference/"

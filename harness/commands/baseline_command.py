@@ -12,7 +12,7 @@ from harness.verification.case import run_case
 
 
 def register(sub):
-    p = sub.add_parser("baseline", help="regenerate stored baselines")
+    p = sub.add_parser("baseline", help="regenerate stored baselines", description=__doc__)
     p.add_argument("cases", nargs="*", type=Path, help="case files (default: every case in cases/)")
     p.add_argument("--update", action="store_true", required=True, help="write cases/baselines/CASE.json")
     p.set_defaults(func=run)

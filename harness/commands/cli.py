@@ -8,7 +8,7 @@ from harness.commands import (baseline_command, bench_command, cases_command, co
 from harness.core.errors import HarnessError
 
 
-def main(argv=None):
+def build_parser():
     parser = argparse.ArgumentParser(prog="harness", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     run_command.register(sub)
@@ -23,7 +23,11 @@ def main(argv=None):
     bench_command.register(sub)
     diff_command.register(sub)
     cases_command.register(sub)
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
     try:
         return args.func(args)
     except HarnessError as e:

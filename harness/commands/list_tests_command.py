@@ -6,7 +6,7 @@ from harness.verification.oracles import load_oracles
 
 
 def register(sub):
-    p = sub.add_parser("list-tests", help="ctest entries of the cases (for CMake)")
+    p = sub.add_parser("list-tests", help="ctest entries of the cases (for CMake)", description=__doc__)
     p.add_argument("cases", nargs="+", type=Path, help="case files; prints one LABEL|NAME|ARGS|CASE line per test")
     p.set_defaults(func=run)
 

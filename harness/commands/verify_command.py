@@ -10,7 +10,7 @@ from harness.verification.case import run_case
 
 
 def register(sub):
-    p = sub.add_parser("verify", help="check one case against its oracles and baseline")
+    p = sub.add_parser("verify", help="check one case against its oracles and baseline", description=__doc__)
     p.add_argument("case", type=Path, help="the case file (CASE.yaml)")
     p.add_argument("--out", type=Path, help="keep the runs here (default: a temporary folder, removed)")
     p.add_argument("--no-baseline", action="store_true",
