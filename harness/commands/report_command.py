@@ -14,7 +14,9 @@ work-precision (from --sweeps), stability (from --stability) and performance
 (from --bench, `harness bench`). A study section whose outputs are missing
 says which command produces them. How to read it: docs/reading-the-report.md.
 """
+import os
 import shutil
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from harness.analysis import stability, work_precision
@@ -43,6 +45,9 @@ def register(sub):
                    help="harness stability output to include (default runs/stability)")
     p.add_argument("--bench", type=Path, default=paths.REPO / "runs" / "bench",
                    help="harness bench output to include (default runs/bench)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                   help="cases run at a time, each in its own process (default: the number of cores); the "
+                        "report is the same for every value")
     p.set_defaults(func=run)
 
 
@@ -103,15 +108,14 @@ def run(args):
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)
-    results, digests, figures = [], [], []
-    for n, case in enumerate(cases, 1):
-        print_progress(f"[{n}/{len(cases)}] {case.name}")
-        result = run_case(case, args.runs / case.stem, progress=print_progress)
-        fig_dir = out / case.stem
-        fig_dir.mkdir(parents=True, exist_ok=True)
-        results.append(result)
-        digests.append(digest(result))
-        figures.append(case_figures(result, fig_dir))
+    jobs = max(1, min(args.jobs, len(cases)))
+    tasks = [(n, len(cases), case, args.runs / case.stem, out / case.stem) for n, case in enumerate(cases, 1)]
+    if jobs == 1:
+        done = [_one_case(t) for t in tasks]
+    else:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            done = list(pool.map(_one_case, tasks))      # in case order, whatever finishes first
+    results, digests, figures = (list(x) for x in zip(*done))
     report = Report("demv verification report")
     report.paragraph(" ".join(provenance.lines(results)), cls="provenance")
     anchors = {d.case: f"case-{slug(d.case)}" for d in digests}
@@ -126,6 +130,15 @@ def run(args):
     report.write(out)
     print(f"report: {out / 'index.html'} and {out / 'report.md'}")
     return 0
+
+
+def _one_case(task):
+    """Runs one case and draws its figures (in a worker process when --jobs > 1)."""
+    n, total, case, runs_dir, fig_dir = task
+    print_progress(f"[{n}/{total}] {case.name}")
+    result = run_case(case, runs_dir, progress=print_progress)
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    return result, digest(result), case_figures(result, fig_dir)
 
 
 def _key_findings(report, args, digests):
