@@ -55,8 +55,6 @@ class KnownDeviation(unittest.TestCase):
         self.assertFalse(Check("o", "r", "q", 2.0, 1.0, 0.1, False).ok)
 
 
-if __name__ == "__main__":
-    unittest.main()
 
 
 class StickOscillator(unittest.TestCase):
@@ -114,3 +112,23 @@ class SecondLaw(unittest.TestCase):
 
     def test_round_off_passes(self):
         self.assertTrue(self.checks([0.0, 0.1, 0.1 - 1e-17, 0.3])["diss_normal_max_decrease_over_E0"].passed)
+
+
+class BaselineOfACaseOutsideCases(unittest.TestCase):
+    def test_a_case_elsewhere_keeps_its_baseline_beside_it_and_is_told_its_own_path(self):
+        from pathlib import Path
+
+        from harness.core import paths
+        from harness.verification import baseline
+        self.assertEqual(baseline.baseline_path(paths.CASES / "oblique_binary_45.yaml"),
+                         paths.CASES / "baselines" / "oblique_binary_45.json")
+        elsewhere = Path("/tmp/my_cases/oblique_binary_45.yaml")
+        self.assertEqual(baseline.baseline_path(elsewhere), Path("/tmp/my_cases/baselines/oblique_binary_45.json"))
+        self.assertEqual(baseline.regenerate_command(elsewhere),
+                         "build/bin/harness baseline --update /tmp/my_cases/oblique_binary_45.yaml")
+        self.assertEqual(baseline.regenerate_command(paths.CASES / "three_particle.yaml"),
+                         "build/bin/harness baseline --update cases/three_particle.yaml")
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -21,7 +21,22 @@ FLOOR = 1e-12
 
 
 def baseline_path(case):
-    return BASELINES / f"{Path(case).stem}.json"
+    """cases/baselines/NAME.json for a case of cases/; for a case elsewhere, baselines/NAME.json beside it
+    (so that a copy of a case never meets the original's baseline)."""
+    case = Path(case)
+    if case.resolve().parent == paths.CASES.resolve():
+        return BASELINES / f"{case.stem}.json"
+    return case.parent / "baselines" / f"{case.stem}.json"
+
+
+def regenerate_command(case):
+    """The command that rewrites the case's baseline, with the case's path as a user would type it."""
+    case = Path(case)
+    try:
+        shown = case.resolve().relative_to(paths.REPO.resolve()).as_posix()
+    except ValueError:
+        shown = str(case.resolve())
+    return f"build/bin/harness baseline --update {shown}"
 
 
 def _git_commit():
@@ -42,9 +57,9 @@ def stamp(runs):
 
 
 def write(case, numbers, runs):
-    BASELINES.mkdir(parents=True, exist_ok=True)
+    baseline_path(case).parent.mkdir(parents=True, exist_ok=True)
     doc = {"case": Path(case).stem, "stamp": stamp(runs), "tolerance": TOLERANCE, "floor": FLOOR,
-           "regenerate": f"build/bin/harness baseline --update cases/{Path(case).name}",
+           "regenerate": regenerate_command(case),
            "numbers": dict(sorted(numbers.items()))}
     baseline_path(case).write_text(json.dumps(doc, indent=1) + "\n")
     return baseline_path(case)
@@ -60,7 +75,7 @@ def moved(case, numbers, baseline):
     out = []
     tol = float(baseline.get("tolerance", TOLERANCE))
     floor = float(baseline.get("floor", FLOOR))
-    regen = baseline.get("regenerate", f"build/bin/harness baseline --update cases/{Path(case).name}")
+    regen = baseline.get("regenerate", regenerate_command(case))
     for key, old in baseline["numbers"].items():
         if key not in numbers:
             out.append(f"{key}: in the baseline ({old:.12g}) but not computed now (a run failed or vanished); "

@@ -57,7 +57,7 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
         if b is None:
             result.baseline_missing = True
             result.baseline_messages = [f"no baseline for {case.name}: create it with "
-                                        f"`build/bin/harness baseline --update cases/{case.name}`"]
+                                        f"`{baseline.regenerate_command(case)}`"]
         else:
             result.baseline_messages = baseline.moved(case, numbers, b)
     return result
