@@ -68,7 +68,7 @@ CAPTIONS = {
                     "native engine; dashed: a reference code, in the colour of its native replica). A replica "
                     "hides under its code's curve; the models part in the tangential components during contact.",
     "residual": "|residual| / E0 on a log axis: the energy a run creates or loses without a booked mechanism "
-                "(model/MODEL.md, the energy ledger). About 1e-16 is round-off; a closing model stays orders "
+                "(model/MODEL.md §5, the energy ledger). About 1e-16 is round-off; a closing model stays orders "
                 "below the stock models' percent-level jump at separation. Runs without a ledger are absent.",
     "friction_limit": "|F_t| of the first contact against time; dotted, in the same colour: that model's "
                       "friction limit. Where the solid curve meets the dotted one, the contact slides.",

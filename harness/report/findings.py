@@ -3,7 +3,7 @@
   energy       per native model, the largest |residual|/E0 over every case and
                the case; "closes" below CLOSES_BELOW, otherwise whether it
                creates (final residual > 0) or loses (< 0) energy without a
-               mechanism (model/MODEL.md, "The energy ledger")
+               mechanism (model/MODEL.md §5, the energy ledger)
   replicas     per reference code and model, the largest relative difference
                from its native replica over every case (harness/analysis/diff.py)
   stability    per code and model, the smallest largest-stable dt/t_c over the
