@@ -114,3 +114,15 @@ if(DEMV_CASE_TESTS)
       ENVIRONMENT "DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
   endforeach()
 endif()
+
+# The published benchmark tests (Chung & Ooi 2011, issue 11): one ctest per family file of
+# cases/chung_ooi/ (label `benchmark-published`): the family run with the native models, gated by its
+# theory checks (MODEL.md §8; `harness family --check` exits 1 on a failed run or check).
+file(GLOB DEMV_FAMILIES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/chung_ooi/*.yaml)
+foreach(f ${DEMV_FAMILIES})
+  get_filename_component(stem ${f} NAME_WE)
+  add_test(NAME benchmark-published.${stem}
+    COMMAND ${CMAKE_BINARY_DIR}/bin/harness family ${f} --codes native --check
+            --out ${CMAKE_BINARY_DIR}/benchmark-published)
+  set_tests_properties(benchmark-published.${stem} PROPERTIES LABELS benchmark-published)
+endforeach()

@@ -35,6 +35,10 @@ Only `tangential history` (native liggghts_history) is offered.
     0.285714286 k_n with gamma_t = gamma_n, so it cannot give a case's k_n and
     kappa for every pair.
 * `limitForce on` when limit_force; `tangential_damping on|off`.
+* a rigid wall (`walls[k].rigid`, MODEL.md §8.2): LIGGGHTS has no rigid plane; the wall's atom type gets
+    nu = 0 and E = RIGID_WALL_YOUNGS_FACTOR (1e20) times the case's largest E, so that its term of the
+    mixing is below half an ulp of the sphere's and Yeff, Geff are the sphere's alone (E/(1-nu^2),
+    E/(2(2-nu)(1+nu))); hooke/stiffness and hertz/stiffness take the rigid pair's kn, kt directly.
 
 LAMMPS 29Sep2021 (`pair_style granular`, `fix wall/gran granular`)
 ------------------------------------------------------------------
@@ -66,7 +70,9 @@ LAMMPS 29Sep2021 (`pair_style granular`, `fix wall/gran granular`)
   1-nu^2, and a truncated 4/3) for hertz/material: E', nu' are chosen so that
   the stored value equals 4/3 E* of the particle-wall pair exactly. Its tsuji
   polynomial uses pow(): e' is solved with that form. One fix per (wall,
-  particle material), on a group of the particles of that material.
+  particle material), on a group of the particles of that material. A rigid wall
+  (`walls[k].rigid`) takes the rigid pair's E* and G* (case.pair(m, RIGID)): E' gives
+  4/3 E*_rigid exactly, KT = kappa 8 G*_rigid.
 """
 import math
 from dataclasses import dataclass, field
@@ -74,6 +80,10 @@ from typing import Dict, List, Optional, Tuple
 
 from harness.core import models as registry
 from harness.core.errors import HarnessError
+from harness.core.resolved_case import RIGID
+
+#: LIGGGHTS has no rigid plane: a rigid wall's atom type gets this factor times the largest E of the case (nu = 0)
+RIGID_WALL_YOUNGS_FACTOR = 1.0e20
 
 
 # the codes' keyword of each tangential model they offer (which they offer, with which normal law: the model
@@ -216,6 +226,7 @@ class LiggghtsType:
     material: int
     mass: Optional[float]  # None: a wall's type
     wall: bool
+    rigid: bool = False  # a rigid wall's type (RIGID_WALL_YOUNGS_FACTOR)
 
 
 @dataclass
@@ -322,16 +333,25 @@ def liggghts_mapping(case) -> LiggghtsMapping:
     wall_type = []
     wall_key = {}
     for w in case.walls:
-        if w.material not in wall_key:
-            types.append(LiggghtsType(len(types) + 1, w.material, None, True))
-            wall_key[w.material] = types[-1].index
-        wall_type.append(wall_key[w.material])
+        key = (w.material, w.rigid)
+        if key not in wall_key:
+            types.append(LiggghtsType(len(types) + 1, w.material, None, True, w.rigid))
+            wall_key[key] = types[-1].index
+        wall_type.append(wall_key[key])
     nt = len(types)
 
+    # a rigid wall: LIGGGHTS has no rigid plane, so its type gets nu = 0 and E = RIGID_WALL_YOUNGS_FACTOR times
+    # the stiffest material's: its term of the mixing, (1 - 0^2)/E_w, is below half an ulp of the sphere's
+    # (1 - nu^2)/E, so Yeff and Geff come out as the sphere's alone (the replay checks it on every step)
+    e_rigid = RIGID_WALL_YOUNGS_FACTOR * max(m.youngs_modulus for m in case.materials)
     per_type = {
-        "youngsModulus": [case.materials[t.material].youngs_modulus for t in types],
-        "poissonsRatio": [case.materials[t.material].poisson_ratio for t in types],
+        "youngsModulus": [e_rigid if t.rigid else case.materials[t.material].youngs_modulus for t in types],
+        "poissonsRatio": [0.0 if t.rigid else case.materials[t.material].poisson_ratio for t in types],
     }
+    if any(t.rigid for t in types):
+        notes.append(MappingNote("rigid wall type", f"E = {num(e_rigid)}, nu = 0",
+                                 f"E_w = {RIGID_WALL_YOUNGS_FACTOR:g} max E: Yeff = E/(1-nu^2), Geff = E/(2(2-nu)(1+nu)) "
+                                 "of the sphere to round-off"))
     matrix = lambda: [[0.0] * nt for _ in range(nt)]  # noqa: E731
     ptp = {"coefficientFriction": matrix()}
     if model == "hertz":
@@ -346,7 +366,12 @@ def liggghts_mapping(case) -> LiggghtsMapping:
     for ta in types:
         for tb in types:
             i, j = ta.index - 1, tb.index - 1
-            p = case.pair(ta.material, tb.material)
+            if tb.rigid and not ta.wall:
+                p = case.pair(ta.material, RIGID)
+            elif ta.rigid and not tb.wall:
+                p = case.pair(tb.material, RIGID)
+            else:
+                p = case.pair(ta.material, tb.material)
             ptp["coefficientFriction"][i][j] = case.friction
             if model == "hertz":
                 ptp["coefficientRestitution"][i][j] = case.restitution
@@ -495,7 +520,7 @@ def lammps_mapping(case) -> LammpsMapping:
     used = sorted({p.material for p in case.particles})
     for w in case.walls:
         for m in used:
-            p = case.pair(m, w.material)
+            p = case.pair(m, case.wall_partner(w))  # a rigid wall: E*, G* of the sphere alone (hertz/material E')
             text, n = _lammps_model(case, p, (case.materials[m], case.materials[w.material]), wall=True)
             wall_fixes.append(LammpsWallFix(w.index, m, text))
             notes += [MappingNote(f"wall {w.index} / material {m}: " + x.quantity, x.value, x.formula) for x in n]

@@ -36,8 +36,11 @@ def effective_pair(resolved, i_index=0, j_index=1, wall=None):
     nm = len(resolved["materials"])
     pi = p[i_index]
     if wall is not None:
-        mj = resolved["walls"][wall]["material"]
+        w = resolved["walls"][wall]
         r_eff, m_eff = pi["radius"], pi["mass"]
+        if w.get("rigid"):  # a rigid plane (cases/README.md): the pair of `rigid_wall_pairs`
+            return r_eff, m_eff, resolved["rigid_wall_pairs"][pi["material"]]
+        mj = w["material"]
     else:
         pj = p[j_index]
         mj = pj["material"]

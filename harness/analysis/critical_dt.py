@@ -202,7 +202,7 @@ def first_touches(case) -> List[Touch]:
             if hit is None:
                 continue
             t, vn, ov = hit
-            out.append(Touch(a, -1 - w.index, t, vn, ov, p.radius, p.mass, (p.material, w.material),
+            out.append(Touch(a, -1 - w.index, t, vn, ov, p.radius, p.mass, (p.material, case.wall_partner(w)),
                              f"{p.id}-wall{w.index}"))
     for c in out:
         vn = c.normal_speed

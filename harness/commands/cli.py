@@ -2,8 +2,9 @@
 import argparse
 import sys
 
-from harness.commands import (baseline_command, bench_command, compare_command, list_tests_command, replicas_command,
-                              report_command, run_command, stability_command, sweep_command, verify_command)
+from harness.commands import (baseline_command, bench_command, compare_command, family_command, list_tests_command,
+                              replicas_command, report_command, run_command, stability_command, sweep_command,
+                              verify_command)
 from harness.core.errors import HarnessError
 
 
@@ -20,6 +21,7 @@ def main(argv=None):
     sweep_command.register(sub)
     stability_command.register(sub)
     bench_command.register(sub)
+    family_command.register(sub)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

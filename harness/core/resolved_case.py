@@ -40,6 +40,7 @@ class Wall:
     point: List[float]
     normal: List[float]
     material: int
+    rigid: bool = False  # rigid plane: the contact takes the sphere's compliance alone (case.pair(m, RIGID))
 
 
 @dataclass
@@ -57,6 +58,11 @@ class PairParameters:
     tangential_damping_ratio: Optional[float]  # r_t; None: sqrt(k_t / S_n)
     limit_force: bool
     kt: Optional[float] = None  # N/m: the constant k_t of lammps_linear_history (contact.kt)
+
+
+#: the partner "material" of a rigid plane in ResolvedCase.pair: pair(m, RIGID) is a sphere of material m against
+#: a rigid plane (E* = E/(1 - nu^2), G* of the sphere alone; `rigid_wall_pairs` of `demv resolve`)
+RIGID = -1
 
 
 @dataclass
@@ -80,9 +86,17 @@ class ResolvedCase:
     restitution: float
     damping_coefficient_input: Optional[float] = None  # contact.damping_coefficient as given
     raw: dict = field(default_factory=dict)
+    rigid_wall_pairs: List[PairParameters] = field(default_factory=list)  # by particle material
 
     def pair(self, ma: int, mb: int) -> PairParameters:
+        """The parameters of material pair (ma, mb); mb = RIGID: material ma against a rigid plane."""
+        if mb == RIGID:
+            return self.rigid_wall_pairs[ma]
         return self.pairs[ma][mb]
+
+    def wall_partner(self, wall) -> int:
+        """The second index of pair() for a sphere touching `wall`: its material, or RIGID."""
+        return RIGID if wall.rigid else wall.material
 
 
 def _yaml_bool(v, default=True):
@@ -120,12 +134,12 @@ def parse_resolved(text: str) -> ResolvedCase:
         Particle(k, p["id"], p["material"], p["radius"], p["mass"], p["position"], p["velocity"], p["angular_velocity"])
         for k, p in enumerate(doc["particles"])
     ]
-    walls = [Wall(k, w["point"], w["normal"], w["material"]) for k, w in enumerate(doc["walls"])]
+    walls = [Wall(k, w["point"], w["normal"], w["material"], bool(w.get("rigid", False)))
+             for k, w in enumerate(doc["walls"])]
     nm = len(materials)
     pairs = [[None] * nm for _ in range(nm)]
-    for p in doc["pairs"]:
-        a, b = p["materials"]
-        pairs[a][b] = PairParameters(
+    def pair_parameters(p):
+        return PairParameters(
             normal=p["normal"],
             damping=p["damping"],
             kn=p["kn"],
@@ -138,6 +152,13 @@ def parse_resolved(text: str) -> ResolvedCase:
             kt=p.get("kt"),
             limit_force=p["limit_force"],
         )
+
+    for p in doc["pairs"]:
+        a, b = p["materials"]
+        pairs[a][b] = pair_parameters(p)
+    rigid_pairs = [None] * nm
+    for p in doc.get("rigid_wall_pairs") or []:
+        rigid_pairs[p["materials"][0]] = pair_parameters(p)
     coefficient = contact.get("damping_coefficient")
     return ResolvedCase(
         file=doc["file"],
@@ -159,6 +180,7 @@ def parse_resolved(text: str) -> ResolvedCase:
         restitution=float(contact["restitution"]),
         damping_coefficient_input=None if coefficient is None else float(coefficient),
         raw=doc,
+        rigid_wall_pairs=rigid_pairs if doc.get("rigid_wall_pairs") else [],
     )
 
 

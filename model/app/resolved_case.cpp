@@ -79,51 +79,64 @@ std::string resolved_case_json(const Case& c) {
     vec(j, w.normal);
     j.key("material");
     j.integer(w.material);
+    if (w.rigid) {
+      j.key("rigid");
+      j.boolean(true);
+    }
     j.end_object();
   }
   j.end_array();
+  const double coefficient = c.contact.damping_coefficient.value_or(0.0);
+  // a pair's slots, and the case's numbers behind them (every field for every law, as the reference
+  // adapters read them); b < 0: a rigid plane
+  auto pair_object = [&](int a, int b, const PairParameters& p, double youngs_eff) {
+    j.begin_object();
+    j.key("materials");
+    j.begin_array();
+    j.integer(a);
+    j.integer(b);
+    j.end_array();
+    j.key("normal");
+    j.string(kNormalLawNames[static_cast<std::size_t>(p.normal.law())]);
+    j.key("damping");
+    j.string(kDampingModelNames[static_cast<std::size_t>(p.normal.damping_model())]);
+    j.key("kn");
+    j.number(c.contact.kn.value_or(0.0));
+    j.key("youngs_eff");
+    j.number(youngs_eff);
+    j.key("shear_eff");
+    j.number(p.tangential.shear_eff);
+    j.key("beta");
+    j.number(restitution_to_beta(c.contact.restitution));
+    j.key("damping_coefficient_applied");
+    j.number(c.contact.damping == DampingModel::tsuji ? tsuji_alpha(coefficient) : coefficient);
+    j.key("kt_factor");
+    j.number(p.tangential.kappa);
+    j.key("kt");
+    if (p.tangential.kt) j.number(*p.tangential.kt); else j.null();
+    j.key("tangential_damping_ratio");
+    if (p.tangential.damping_ratio) j.number(*p.tangential.damping_ratio); else j.null();
+    j.key("limit_force");
+    j.boolean(p.normal.limit_force);
+    j.end_object();
+  };
   j.key("pairs");
   j.begin_array();
-  for (int a = 0; a < s.material_count; ++a) {
-    for (int b = 0; b < s.material_count; ++b) {
-      // the pair's slots, and the case's numbers behind them (every field for every law,
-      // as the reference adapters read them)
-      const PairParameters& p = s.parameters(a, b);
-      const Material& ma = c.materials[static_cast<std::size_t>(a)].material;
-      const Material& mb = c.materials[static_cast<std::size_t>(b)].material;
-      const double coefficient = c.contact.damping_coefficient.value_or(0.0);
-      j.begin_object();
-      j.key("materials");
-      j.begin_array();
-      j.integer(a);
-      j.integer(b);
-      j.end_array();
-      j.key("normal");
-      j.string(kNormalLawNames[static_cast<std::size_t>(p.normal.law())]);
-      j.key("damping");
-      j.string(kDampingModelNames[static_cast<std::size_t>(p.normal.damping_model())]);
-      j.key("kn");
-      j.number(c.contact.kn.value_or(0.0));
-      j.key("youngs_eff");
-      j.number(effective_youngs_modulus(ma, mb));
-      j.key("shear_eff");
-      j.number(p.tangential.shear_eff);
-      j.key("beta");
-      j.number(restitution_to_beta(c.contact.restitution));
-      j.key("damping_coefficient_applied");
-      j.number(c.contact.damping == DampingModel::tsuji ? tsuji_alpha(coefficient) : coefficient);
-      j.key("kt_factor");
-      j.number(p.tangential.kappa);
-      j.key("kt");
-      if (p.tangential.kt) j.number(*p.tangential.kt); else j.null();
-      j.key("tangential_damping_ratio");
-      if (p.tangential.damping_ratio) j.number(*p.tangential.damping_ratio); else j.null();
-      j.key("limit_force");
-      j.boolean(p.normal.limit_force);
-      j.end_object();
-    }
-  }
+  for (int a = 0; a < s.material_count; ++a)
+    for (int b = 0; b < s.material_count; ++b)
+      pair_object(a, b, s.parameters(a, b),
+                  effective_youngs_modulus(c.materials[static_cast<std::size_t>(a)].material,
+                                           c.materials[static_cast<std::size_t>(b)].material));
   j.end_array();
+  if (!s.rigid_wall_parameters.empty()) {
+    // only when a wall is rigid, so that the other cases' output is unchanged
+    j.key("rigid_wall_pairs");
+    j.begin_array();
+    for (int a = 0; a < s.material_count; ++a)
+      pair_object(a, -1, s.rigid_wall_parameters[static_cast<std::size_t>(a)],
+                  rigid_plane_youngs_modulus(c.materials[static_cast<std::size_t>(a)].material));
+    j.end_array();
+  }
   j.key("friction");
   j.number(s.mu);
   j.key("gravity");

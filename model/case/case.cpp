@@ -30,7 +30,7 @@ const std::vector<std::string> kContactKeys = {"normal",      "damping",    "dam
                                                "coulomb_check", "restitution", "friction",          "kn",
                                                "kt_over_kn",  "kt",         "tangential_damping_ratio", "limit_force"};
 const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
-const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material"};
+const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material", "rigid"};
 const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory", "final"};
 const std::vector<std::string> kNeighborKeys = {"skin"};
 const std::vector<std::string> kDomainKeys = {"lo", "hi", "periodic"};
@@ -385,6 +385,7 @@ void read_walls(const Reader& rd, const YAML::Node& root, Case& c) {
     cw.normal = normal.normalized();
     cw.material = rd.text(ws[k], w, "material", true);
     if (c.material_index(cw.material) < 0) rd.fail(w + ".material", "unknown material '" + cw.material + "'");
+    cw.rigid = rd.boolean(ws[k], w, "rigid", false);
     c.walls.push_back(cw);
   }
 }

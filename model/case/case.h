@@ -53,6 +53,7 @@ struct CaseWall {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();  // unit length after reading
   std::string material;
+  bool rigid = false;  // rigid plane: E* = E/(1 - nu^2), G* of the sphere alone (cases/README.md)
 };
 
 struct CaseDomain {

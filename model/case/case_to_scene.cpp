@@ -37,6 +37,14 @@ PairParameters pair_parameters(const Case& c, const Material& a, const Material&
   return p;
 }
 
+/// a sphere of material a against a rigid plane: the plane adds no compliance (MODEL.md §8.1)
+PairParameters rigid_wall_parameters(const Case& c, const Material& a) {
+  PairParameters p = pair_parameters(c, a, a);
+  if (c.contact.normal == NormalLaw::hertz) p.normal.elastic = HertzElastic{rigid_plane_youngs_modulus(a)};
+  p.tangential.shear_eff = rigid_plane_shear_modulus(a);
+  return p;
+}
+
 }  // namespace
 
 Scene make_scene(const Case& c) {
@@ -68,7 +76,13 @@ Scene make_scene(const Case& c) {
     p.w = cp.angular_velocity;
     s.particles.push_back(p);
   }
-  for (const CaseWall& cw : c.walls) s.walls.push_back(Wall{cw.point, cw.normal, c.material_index(cw.material)});
+  bool any_rigid = false;
+  for (const CaseWall& cw : c.walls) {
+    s.walls.push_back(Wall{cw.point, cw.normal, c.material_index(cw.material), cw.rigid});
+    any_rigid = any_rigid || cw.rigid;
+  }
+  if (any_rigid)
+    for (const CaseMaterial& a : c.materials) s.rigid_wall_parameters.push_back(rigid_wall_parameters(c, a.material));
   return s;
 }
 

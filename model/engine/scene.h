@@ -32,6 +32,7 @@ struct Wall {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();
   int material = 0;
+  bool rigid = false;  // rigid plane: the contact takes the sphere's compliance alone (rigid_wall_parameters)
 };
 
 struct Scene {
@@ -51,6 +52,15 @@ struct Scene {
   const PairParameters& parameters(int mi, int mj) const {
     return pair_parameters[static_cast<std::size_t>(mi) * static_cast<std::size_t>(material_count) +
                            static_cast<std::size_t>(mj)];
+  }
+
+  /// both slots' parameters of a sphere of material mi against a rigid plane, by mi (materials.h:
+  /// rigid_plane_youngs_modulus); empty when no wall is rigid
+  std::vector<PairParameters> rigid_wall_parameters;
+
+  /// the parameters of a sphere of material mi touching wall w
+  const PairParameters& wall_parameters(int mi, const Wall& w) const {
+    return w.rigid ? rigid_wall_parameters[static_cast<std::size_t>(mi)] : parameters(mi, w.material);
   }
 };
 

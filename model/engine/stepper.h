@@ -332,8 +332,8 @@ class Stepper {
     const Particle& pi = s_.particles[c.i];
     const bool wall = c.j < 0;
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(c.j)];
-    const int mj = wall ? s_.walls[static_cast<std::size_t>(-c.j - 1)].material : pj->material;
-    const PairParameters& pp = s_.parameters(pi.material, mj);
+    const PairParameters& pp = wall ? s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)])
+                                    : s_.parameters(pi.material, pj->material);
     const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
     const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
 

@@ -39,6 +39,17 @@ inline double effective_shear_modulus(const Material& a, const Material& b) {
                 2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
 }
 
+/// E* of a sphere against a rigid plane: the sphere's compliance alone (the plane's term of
+/// effective_youngs_modulus is zero), E / (1 - nu^2), written as that formula without the plane's term.
+inline double rigid_plane_youngs_modulus(const Material& a) {
+  return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus);
+}
+
+/// G* of a sphere against a rigid plane: E / (2 (2 - nu)(1 + nu)), effective_shear_modulus without the plane's term.
+inline double rigid_plane_shear_modulus(const Material& a) {
+  return 1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.youngs_modulus);
+}
+
 /// Damping ratio from the coefficient of restitution e in (0, 1]; beta <= 0.
 inline double restitution_to_beta(double e) {
   const double l = std::log(e);
