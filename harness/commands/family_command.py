@@ -70,7 +70,60 @@ def run(args):
         fam = family_file.load(path)
         ok = run_family(fam, codes, models, out_root / fam.name, keep=args.keep_runs)
         failed = failed or not ok
+    write_summary(out_root)
     return 1 if (failed and args.check) else 0
+
+
+def write_summary(root: Path):
+    """DIR/summary.csv and summary.md over every family folder in DIR: per test, family, code and model, the
+    largest error against the theory where it is exact (oracles.csv), the largest and mean departure from the
+    paper's curves and (test 4) from the experiment (departures.csv, over the y span)."""
+    rows = []
+    for d in sorted(p for p in root.iterdir() if (p / "family.json").exists()):
+        meta = json.loads((d / "family.json").read_text())
+        def read(name):
+            f = d / name
+            return pd.read_csv(f) if f.exists() and f.stat().st_size > 1 else pd.DataFrame()
+        orc, dep = read("oracles.csv"), read("departures.csv")
+        keys = set()
+        for df in (orc, dep):
+            if not df.empty:
+                keys |= set(zip(df.code, df.model))
+        for code, model in sorted(keys):
+            row = {"test": meta.get("test"), "family": meta["family"], "code": code, "model": model}
+            if not orc.empty:
+                g = orc[(orc.code == code) & (orc.model == model)]
+                if not g.empty:
+                    w = g.loc[g.error.idxmax()]
+                    row.update(theory_checks=len(g), theory_passed=int(g.passed.sum()), theory_max_error=w.error,
+                               theory_error_kind=w.error_kind, theory_worst=f"{w.quantity} at {w.value:g}")
+            if not dep.empty:
+                for kind, col in (("paper", "paper"), ("experiment", "experiment"), ("FEM", "fem")):
+                    g = dep[(dep.code == code) & (dep.model == model) & (dep.kind == kind)]
+                    if g.empty:
+                        continue
+                    w = g.loc[g.max_over_span.idxmax()] if g.max_over_span.notna().any() else g.iloc[0]
+                    row.update({f"{col}_max_over_span": w.max_over_span, f"{col}_mean_over_span": g.mean_over_span.mean(),
+                                f"{col}_worst": f"{w.y} ({w.series})", f"{col}_max": w.max_departure})
+            rows.append(row)
+    if not rows:
+        return
+    df = pd.DataFrame(rows).sort_values(["test", "family", "code", "model"])
+    df.to_csv(root / "summary.csv", index=False, float_format="%.6g")
+    lines = ["# Chung & Ooi families: theory checks and departures", "",
+             f"Departures are over the digitised series' y span; digitisation error {paper_departure.DIGITISATION_ERROR}.",
+             "", "| test | family | code:model | theory passed | largest theory error | paper: max / mean (span) | "
+             "experiment: max / mean (span) |", "|---|---|---|---|---|---|---|"]
+    for _, r in df.iterrows():
+        th = (f"{int(r['theory_passed'])}/{int(r['theory_checks'])}" if pd.notna(r.get("theory_checks")) else "-")
+        te = (f"{r['theory_max_error']:.3g}{' rel.' if r.get('theory_error_kind') == 'relative' else ''} "
+              f"({r['theory_worst']})" if pd.notna(r.get("theory_max_error")) else "-")
+        pp = (f"{_pct(r['paper_max_over_span'])} / {_pct(r['paper_mean_over_span'])}"
+              if pd.notna(r.get("paper_max_over_span")) else "-")
+        ex = (f"{_pct(r['experiment_max_over_span'])} / {_pct(r['experiment_mean_over_span'])}"
+              if pd.notna(r.get("experiment_max_over_span")) else "-")
+        lines.append(f"| {r['test']} | {r['family']} | {r['code']}:{r['model']} | {th} | {te} | {pp} | {ex} |")
+    (root / "summary.md").write_text("\n".join(lines) + "\n")
 
 
 def _measure_and_curve(run):

@@ -86,6 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"unknown_normal", replaced("normal: hertz", "normal: jkr"), {}, {"contact.normal", "hooke, hertz"}},
         Bad{"unknown_damping", kGood, {"contact.damping=tsuji2"}, {"contact.damping", "viscoelastic"}},
         Bad{"duplicate_ids", replaced("{id: 2,", "{id: 1,"), {}, {"particles.1.id", "duplicate"}},
+        Bad{"rigid_not_a_bool", replaced("normal: [0, 0, 1], material: glass}", "normal: [0, 0, 1], material: glass, rigid: maybe}"), {},
+            {"walls.0.rigid", "true or false"}},
         Bad{"zero_wall_normal", replaced("normal: [0, 0, 1]", "normal: [0, 0, 0]"), {}, {"walls.0.normal", "non-zero"}},
         Bad{"zero_dt", replaced("dt: 1.0e-7", "dt: 0"), {}, {"time.dt", "(0, inf)"}},
         Bad{"negative_dt", replaced("dt: 1.0e-7", "dt: -1.0e-7"), {}, {"time.dt", "(0, inf)"}},
@@ -124,6 +126,23 @@ TEST(GoodInput, TheBaseCaseIsAccepted) {
   EXPECT_EQ(c.steps, 10);
   EXPECT_EQ(c.particles.size(), 2u);
   EXPECT_NEAR(c.walls[0].normal.norm(), 1.0, 1e-15);
+}
+
+TEST(GoodInput, ARigidWallTakesTheSphereAlone) {
+  // MODEL.md §8.2: E* = E/(1 - nu^2), G* = E/(2 (2 - nu)(1 + nu)) of the sphere; a plain wall mixes both materials
+  const Case plain = parse_case(kGood, "cases/good.yaml");
+  EXPECT_FALSE(plain.walls[0].rigid);
+  const Scene sp = make_scene(plain);
+  EXPECT_TRUE(sp.rigid_wall_parameters.empty());
+  const Case c = parse_case(kGood, "cases/good.yaml", {"walls.0.rigid=true"});
+  ASSERT_TRUE(c.walls[0].rigid);
+  const Scene s = make_scene(c);
+  const PairParameters& p = s.wall_parameters(0, s.walls[0]);
+  const double e = 7.0e10, nu = 0.25;
+  EXPECT_NEAR(std::get<HertzElastic>(p.normal.elastic).youngs_eff, e / (1 - nu * nu), 1e-15 * e);
+  EXPECT_NEAR(p.tangential.shear_eff, e / (2 * (2 - nu) * (1 + nu)), 1e-15 * e);
+  EXPECT_NEAR(std::get<HertzElastic>(sp.wall_parameters(0, sp.walls[0]).normal.elastic).youngs_eff,
+              e / (2 * (1 - nu * nu)), 1e-15 * e);
 }
 
 TEST(GoodInput, SetOverridesAnyField) {
