@@ -76,7 +76,10 @@ def material_block(*names, scale=None):
 
 
 def contact(normal="hertz", e=1.0, mu=0.0, **extra):
-    c = {"normal": normal, "damping": "liggghts", "tangential": "proposed", "restitution": e, "friction": mu}
+    """The contact block; every Hertz family clamps the normal force at 0 (limit_force, MODEL.md §8.4: an
+    attractive end of a damped contact adds friction impulse the rigid-body theory does not have)."""
+    c = {"normal": normal, "damping": "liggghts", "tangential": "proposed", "restitution": e, "friction": mu,
+         "limit_force": normal == "hertz"}
     c.update(extra)
     return c
 
@@ -91,14 +94,29 @@ def wall_point(mat, r, vt, vn, m_eff, es, dt, w0=0.0):
             "time.duration": r17(gap / vn + 1.6 * tc)}
 
 
-def family_doc(name, test, material, description, variable, unit, points, paper, dt_note):
-    return {"family": name, "test": test, "material": LABEL.get(material, material).replace("_", " "),
+#: tests 6 and 8 (e = 0.5, a strongly damped contact): models whose tangential impulse is not mu J_n, so that
+#: the rigid-body limit (MODEL.md §8.4) does not hold for them; measured in every run (friction_impulse_ratio)
+DAMPED_SLIDING_DEVIATIONS = [
+    {"models": ["proposed", "liggghts_history", "incremental_rescale"],
+     "reason": "Coulomb's limit on the elastic force alone: the tangential viscous force adds to mu F_n on the "
+               "steps it acts (MODEL.md §7.3, §8.4), so the tangential impulse exceeds mu J_n in a damped contact"},
+    {"models": ["lammps_linear_history", "lammps_mindlin", "lammps_mindlin_rescale"],
+     "reason": "displacement history with the total-force check: the tangential force falls below mu F_n on "
+               "part of the damped contact (measured stick steps), so the tangential impulse is below mu J_n"},
+]
+
+
+def family_doc(name, test, material, description, variable, unit, points, paper, dt_note, known=None):
+    doc = {"family": name, "test": test, "material": LABEL.get(material, material).replace("_", " "),
             "description": description,
             "source": "Chung & Ooi (2011) Granular Matter 13:643-656, test %d; parameters: data/parameters.csv "
                       "(via the Kratos Multiphysics project, data/README.md)" % test,
             "base": f"base/{name}.yaml", "time_step": dt_note,
             "sweep": {"variable": variable, "unit": unit, "points": points},
             "paper": paper}
+    if known:
+        doc["known_deviations"] = known
+    return doc
 
 
 def wall_base(name, desc, mat, r, e, mu, dt, normal="hertz", **extra):
@@ -265,6 +283,7 @@ def test6(mat):
                      mat, r, e, mu, dt)
     points = spin_points_wall(mat, r, vn, m, es, dt)
     base["particles"][0].update(position=points[0]["set"]["particles.0.position"],
+                                velocity=points[0]["set"]["particles.0.velocity"],
                                 angular_velocity=points[0]["set"]["particles.0.angular_velocity"])
     base["time"]["duration"] = points[0]["set"]["time.duration"]
     lab = LABEL.get(mat, mat)
@@ -273,7 +292,8 @@ def test6(mat):
              {"file": "data/test6_tan_recoil_vs_tan_incidence.csv", "series": f"Chung-Ooi DEM {lab}",
               "curve": "tan_incidence_contact:tan_recoil_contact", "kind": "paper"}]
     write(name, base, family_doc(name, 6, mat, f"test 6, {lab}: initial spin w0 = 2 tan(theta), theta 5-85 deg",
-                                 "theta_deg", "deg", points, paper, "t_c/500"))
+                                 "theta_deg", "deg", points, paper, "t_c/500",
+                                 known=DAMPED_SLIDING_DEVIATIONS))
 
 
 def test7(mat):
@@ -342,7 +362,8 @@ def test8(mat, graphs):
         for s in ("Chung-Ooi DEM two spheres case A", "Chung-Ooi DEM two spheres case B"):
             paper.append({"file": f"data/{f}", "series": s, "curve": curve, "kind": "paper", "graph": g})
     write(name, base, family_doc(name, 8, mat, f"test 8, {mat.replace('_', ' ')}: sphere 1 spinning at "
-                                 "w0 = 2 tan(theta), theta 5-85 deg", "theta_deg", "deg", points, paper, "t_c/500"))
+                                 "w0 = 2 tan(theta), theta 5-85 deg", "theta_deg", "deg", points, paper, "t_c/500",
+                                 known=DAMPED_SLIDING_DEVIATIONS))
 
 
 def main():

@@ -115,3 +115,9 @@ sweep:
 paper:
 - {file: data/test6_contact_tangential_restitution_vs_x.csv, series: Chung-Ooi DEM nylon, curve: 'x_3p5_mu_1pe_vn_over_vt:beta_contact', kind: paper}
 - {file: data/test6_tan_recoil_vs_tan_incidence.csv, series: Chung-Ooi DEM nylon, curve: 'tan_incidence_contact:tan_recoil_contact', kind: paper}
+known_deviations:
+- models: [proposed, liggghts_history, incremental_rescale]
+  reason: "Coulomb's limit on the elastic force alone: the tangential viscous force adds to mu F_n on the steps it acts (MODEL.md \xA77.3, \xA78.4), so the tangential impulse exceeds mu J_n in a damped\
+    \ contact"
+- models: [lammps_linear_history, lammps_mindlin, lammps_mindlin_rescale]
+  reason: 'displacement history with the total-force check: the tangential force falls below mu F_n on part of the damped contact (measured stick steps), so the tangential impulse is below mu J_n'

@@ -25,7 +25,7 @@ COLUMNS = ["vn_before", "vt_before", "vct_before", "w_before", "vn_after", "vt_a
            "et_centre", "omega_after_paper", "rebound_angle_contact_deg", "incidence_deg",
            "vt_over_mu_vn", "vtc_after_over_mu_vn_after", "r_omega_after_over_mu_vn",
            "x_3p5_mu_1pe_vn_over_vt", "beta_contact", "tan_incidence_contact", "tan_recoil_contact",
-           "omega_initial", "sliding_ratio"]
+           "omega_initial", "sliding_ratio", "friction_impulse_ratio"]
 
 
 def _radius(run: Run, pid):
@@ -96,6 +96,12 @@ def measure(run: Run):
         out["x_3p5_mu_1pe_vn_over_vt"] = _ratio(3.5 * mu * (1 + e_nominal) * vn0, vct0)
         # tan(theta_c) over the rigid-body onset 3.5 mu (1 + e) with the measured e: > 1 slides throughout
         out["sliding_ratio"] = _ratio(abs(vct0) / vn0, 3.5 * mu * (1 + out["restitution_measured"]))
+    # the tangential impulse over mu times the normal impulse, summed over the contact steps: 1 when the
+    # tangential force sits on mu F_n throughout (the rigid-body theory's assumption, MODEL.md §8.4)
+    c = run.contacts
+    if mu > 0 and not c.empty:
+        out["friction_impulse_ratio"] = float(np.hypot(np.hypot(c.ftx, c.fty), c.ftz).sum() /
+                                              (mu * np.abs(c.fn).sum()))
     out["beta_contact"] = -_ratio(vct1, vct0)
     out["tan_incidence_contact"] = _ratio(vct0, vn0)
     out["tan_recoil_contact"] = _ratio(vct1, vn1)

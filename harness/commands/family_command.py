@@ -95,7 +95,8 @@ def write_summary(root: Path):
                 g = orc[(orc.code == code) & (orc.model == model)]
                 if not g.empty:
                     w = g.loc[g.error.idxmax()]
-                    row.update(theory_checks=len(g), theory_passed=int(g.passed.sum()), theory_max_error=w.error,
+                    row.update(theory_checks=len(g), theory_passed=int(g.passed.sum()),
+                               theory_known=int((g.known_deviation.fillna("") != "").sum()), theory_max_error=w.error,
                                theory_error_kind=w.error_kind, theory_worst=f"{w.quantity} at {w.value:g}")
             if not dep.empty:
                 for kind, col in (("paper", "paper"), ("experiment", "experiment"), ("FEM", "fem")):
@@ -115,7 +116,9 @@ def write_summary(root: Path):
              "", "| test | family | code:model | theory passed | largest theory error | paper: max / mean (span) | "
              "experiment: max / mean (span) |", "|---|---|---|---|---|---|---|"]
     for _, r in df.iterrows():
-        th = (f"{int(r['theory_passed'])}/{int(r['theory_checks'])}" if pd.notna(r.get("theory_checks")) else "-")
+        th = (f"{int(r['theory_passed'])}/{int(r['theory_checks'])}"
+              + (f" ({int(r['theory_known'])} known dev.)" if r.get("theory_known") else "")
+              if pd.notna(r.get("theory_checks")) else "-")
         te = (f"{r['theory_max_error']:.3g}{' rel.' if r.get('theory_error_kind') == 'relative' else ''} "
               f"({r['theory_worst']})" if pd.notna(r.get("theory_max_error")) else "-")
         pp = (f"{_pct(r['paper_max_over_span'])} / {_pct(r['paper_mean_over_span'])}"
@@ -162,27 +165,29 @@ def run_family(fam, codes, models, out: Path, keep=False, progress=print):
     table.to_csv(out / "table.csv", index=False, float_format="%.12g")
     checks = chung_ooi_theory.check_family(fam, table) if (fam.test is not None and not table.empty) else []
     pd.DataFrame(checks, columns=["family", "test", "point", "value", "code", "model", "quantity", "measured",
-                                  "theory", "error", "error_kind", "tolerance", "passed"]).to_csv(
+                                  "theory", "error", "error_kind", "tolerance", "passed", "known_deviation"]).to_csv(
         out / "oracles.csv", index=False, float_format="%.10g")
     deps = paper_departure.family_departures(fam, table, curves) if not table.empty else []
     dep = pd.DataFrame(deps)
     dep.to_csv(out / "departures.csv", index=False, float_format="%.6g")
     (out / "departures.md").write_text(departures_markdown(fam, dep))
-    n_fail_checks = sum(1 for c in checks if not c["passed"])
+    n_fail_checks = sum(1 for c in checks if not c["passed"] and not c["known_deviation"])
+    n_known = sum(1 for c in checks if c["known_deviation"])
     meta = {"family": fam.name, "file": str(fam.path), "base": str(fam.base), "test": fam.test,
             "material": fam.material, "description": fam.description, "source": fam.source,
             "variable": fam.variable, "unit": fam.unit, "points": len(fam.points),
             "pairs": [f"{c}:{m}" for c, m in pairs], "skipped": notes, "failures": failures,
-            "oracle_checks": len(checks), "oracle_failures": n_fail_checks,
+            "oracle_checks": len(checks), "oracle_failures": n_fail_checks, "known_deviations": n_known,
             "seconds_by_pair": seconds, "seconds": time.perf_counter() - t0}
     (out / "family.json").write_text(json.dumps(meta, indent=1) + "\n")
     progress(f"family {fam.name}: {len(rows)} runs ({len(failures)} failed), oracle checks "
-             f"{len(checks) - n_fail_checks}/{len(checks)} passed, {meta['seconds']:.1f} s")
+             f"{len(checks) - n_fail_checks - n_known}/{len(checks)} passed, {n_known} known deviations, "
+             f"{meta['seconds']:.1f} s")
     for n in notes:
         progress(f"  note: {n}")
     for f in failures[:5]:
         progress(f"  FAILED p{f['point']} {f['code']}:{f['model']}: {f['error'][:300]}")
-    for c in [c for c in checks if not c["passed"]][:10]:
+    for c in [c for c in checks if not c["passed"] and not c["known_deviation"]][:10]:
         progress(f"  oracle FAILED p{c['point']} ({c['value']:g}) {c['code']}:{c['model']} {c['quantity']}: "
                  f"measured {c['measured']:.6g}, theory {c['theory']:.6g}, error {c['error']:.3g} > "
                  f"{c['tolerance']:.3g}")

@@ -14,6 +14,8 @@
       # or, for one path: path: contact.restitution, values: [0.2, 0.4]
     paper:                                # optional: digitised curves the table is compared with
       - {file: data/X.csv, series: "...", curve: "XCOLUMN:YCOLUMN", kind: paper}
+    known_deviations:                     # optional: models whose failed theory checks are reported, not failed
+      - {models: [proposed], reason: "..."}
 
 A point's `set` values are written as `--set path=value` with the value in YAML flow form
 ([a, b, c] for a vector), so anything `demv run --set` takes can be swept.
@@ -27,7 +29,8 @@ import yaml
 
 from harness.core.errors import HarnessError
 
-KEYS = {"family", "test", "material", "description", "source", "base", "sweep", "paper", "time_step"}
+KEYS = {"family", "test", "material", "description", "source", "base", "sweep", "paper", "time_step",
+        "known_deviations"}
 SWEEP_KEYS = {"variable", "unit", "points", "path", "values"}
 PAPER_KEYS = {"file", "series", "curve", "value", "kind", "graph"}
 
@@ -67,6 +70,14 @@ class Family:
     description: str = ""
     source: str = ""
     paper: List[PaperCurve] = field(default_factory=list)
+    known_deviations: List[dict] = field(default_factory=list)  # {models: [...], reason: ...}
+
+    def known_deviation(self, model):
+        """The reason a failed theory check of `model` is a known deviation, or None."""
+        for d in self.known_deviations:
+            if model in d["models"]:
+                return d["reason"]
+        return None
 
 
 def _flow(v) -> str:
@@ -149,7 +160,12 @@ def load(path) -> Family:
             _fail(path, where, "needs curve or value")
         paper.append(PaperCurve(f, str(c.get("series", "")), str(c.get("kind", "paper")), x, y,
                                 c.get("value"), c.get("graph")))
-    return Family(path=path, name=str(doc["family"]), base=base, variable=variable, unit=str(sw.get("unit", "")),
+    known = []
+    for k, d in enumerate(doc.get("known_deviations") or []):
+        if not isinstance(d, dict) or not isinstance(d.get("models"), list) or not d.get("reason"):
+            _fail(path, f"known_deviations.{k}", "must be {models: [NAME, ...], reason: TEXT}")
+        known.append({"models": [str(m) for m in d["models"]], "reason": str(d["reason"])})
+    return Family(path=path, known_deviations=known, name=str(doc["family"]), base=base, variable=variable, unit=str(sw.get("unit", "")),
                   points=points, test=int(doc["test"]) if doc.get("test") is not None else None,
                   material=str(doc.get("material", "")), description=str(doc.get("description", "")),
                   source=str(doc.get("source", "")), paper=paper)

@@ -115,9 +115,13 @@ def rigid_impact(b1: Body, b2, mu, e, vn, vt, vct, w1):
 
 def _row(fam, r, quantity, measured, theory, tol, kind="absolute"):
     err = abs(measured - theory) if kind == "absolute" else abs(measured - theory) / abs(theory)
+    passed = bool(err <= tol)
+    known = None if passed else fam.known_deviation(r["model"])
+    if known and math.isfinite(r.get("friction_impulse_ratio", math.nan)):
+        known += f" (this run: tangential impulse / (mu J_n) = {r['friction_impulse_ratio']:.4f})"
     return {"family": fam.name, "test": fam.test, "point": int(r["point"]), "value": r["value"], "code": r["code"],
             "model": r["model"], "quantity": quantity, "measured": measured, "theory": theory, "error": err,
-            "error_kind": kind, "tolerance": tol, "passed": bool(err <= tol)}
+            "error_kind": kind, "tolerance": tol, "passed": passed, "known_deviation": known or ""}
 
 
 def theory_columns(fam, row):
@@ -163,26 +167,36 @@ def check_family(fam, table):
             if not (r["sliding_ratio"] >= SLIDING_MARGIN):
                 continue
             # normalised so that the tolerance reads alike: spin by mu (1 + e) v_n / R, angles in rad
-            b1, _, mu, _ = bodies(fam.base)
+            b1, b2, mu, _ = bodies(fam.base)
             e = r["restitution_measured"]
-            fam_scale_w = mu * (1.0 + e) * r["vn_before"] / b1.radius
+            vn = r["vn_before"]
+            w_scale = mu * (1.0 + e) * vn / b1.radius
+            # §8.4: a torque arm R - delta/2 (the liggghts convention) lowers the spin impulse by up to
+            # eps = delta_max / (2 R); each quantity's tolerance adds its sensitivity times eps
+            eps = hertz(*effective(b1, b2), vn)["max_overlap"] / (2.0 * b1.radius)
+            tan_i = r["tan_incidence_contact"]
+
+            def tol(sensitivity):
+                return TOL_SLIDING + sensitivity * eps
+
             if fam.test == 4:
-                rows.append(_row(fam, r, "et_centre", r["et_centre"], r["theory_et_centre"], TOL_SLIDING))
-                rows.append(_row(fam, r, "omega_after / (mu (1+e) vn / R)", r["omega_after_paper"] / fam_scale_w,
-                                 r["theory_omega_after_paper"] / fam_scale_w, TOL_SLIDING))
+                rows.append(_row(fam, r, "et_centre", r["et_centre"], r["theory_et_centre"], tol(0.0)))
+                rows.append(_row(fam, r, "omega_after / (mu (1+e) vn / R)", r["omega_after_paper"] / w_scale,
+                                 r["theory_omega_after_paper"] / w_scale, tol(2.5)))
                 rows.append(_row(fam, r, "rebound_angle_contact (rad)", math.radians(r["rebound_angle_contact_deg"]),
-                                 math.radians(r["theory_rebound_angle_contact_deg"]), TOL_SLIDING))
+                                 math.radians(r["theory_rebound_angle_contact_deg"]), tol(2.5 * mu * (1 + e) / e)))
             elif fam.test == 5:
                 rows.append(_row(fam, r, "vtc_after_over_mu_vn_after", r["vtc_after_over_mu_vn_after"],
-                                 r["theory_vtc_after_over_mu_vn_after"], TOL_SLIDING))
+                                 r["theory_vtc_after_over_mu_vn_after"], tol(2.5 * (1 + e) / e)))
                 rows.append(_row(fam, r, "r_omega_after_over_mu_vn", r["r_omega_after_over_mu_vn"],
-                                 r["theory_r_omega_after_over_mu_vn"], TOL_SLIDING))
+                                 r["theory_r_omega_after_over_mu_vn"], tol(2.5 * (1 + e))))
             else:
-                rows.append(_row(fam, r, "beta_contact", r["beta_contact"], r["theory_beta_contact"], TOL_SLIDING))
+                rows.append(_row(fam, r, "beta_contact", r["beta_contact"], r["theory_beta_contact"],
+                                 tol(2.5 * mu * (1 + e) / tan_i)))
                 # recoil over the incidence, so that large angles weigh alike
                 rows.append(_row(fam, r, "tan_recoil_contact / tan_incidence_contact",
-                                 r["tan_recoil_contact"] / r["tan_incidence_contact"],
-                                 r["theory_tan_recoil_contact"] / r["tan_incidence_contact"], TOL_SLIDING))
+                                 r["tan_recoil_contact"] / tan_i, r["theory_tan_recoil_contact"] / tan_i,
+                                 tol(2.5 * mu * (1 + e) / (e * tan_i))))
         elif fam.test == 7:
             scale = abs(r["w_before"])
             b1, _, _, _ = bodies(fam.base)

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 1: two glass spheres (R = 10 mm), 10 m/s each, he
 time: {dt: 8.067987619378279e-08, duration: 6.535069971696406e-05}
 materials:
   glass: {youngs_modulus: 48000000000.0, poisson_ratio: 0.2, density: 2800.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.35}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.35, limit_force: true}
 particles:
 - id: 1
   material: glass

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 1: two limestone spheres (R = 10 mm), 10 m/s each
 time: {dt: 1.0840330621973602e-07, duration: 8.780667803798618e-05}
 materials:
   limestone: {youngs_modulus: 20000000000.0, poisson_ratio: 0.25, density: 2500.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.35}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.35, limit_force: true}
 particles:
 - id: 1
   material: limestone

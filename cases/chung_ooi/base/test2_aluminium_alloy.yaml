@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 2: aluminium alloy sphere (R = 0.1 m) on a rigid 
 time: {dt: 1.4633307806005018e-06, duration: 0.0011852979322864066}
 materials:
   aluminium_alloy_t2: {youngs_modulus: 70000000000.0, poisson_ratio: 0.3, density: 2699.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.0}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.0, limit_force: true}
 particles:
 - id: 1
   material: aluminium_alloy_t2

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 2: magnesium alloy sphere (R = 0.1 m) on a rigid 
 time: {dt: 1.5341501565883917e-06, duration: 0.0012426616268365975}
 materials:
   magnesium_alloy: {youngs_modulus: 40000000000.0, poisson_ratio: 0.35, density: 1800.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.0}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.0, limit_force: true}
 particles:
 - id: 1
   material: magnesium_alloy

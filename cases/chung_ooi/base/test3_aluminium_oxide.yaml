@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 3: aluminium oxide sphere (R = 2.5 mm) on a rigid
 time: {dt: 1.2209165817345567e-08, duration: 9.88942431204991e-06}
 materials:
   aluminium_oxide: {youngs_modulus: 380000000000.0, poisson_ratio: 0.23, density: 4000.0}
-contact: {normal: hooke, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.0, kn: 69335616.13673274, tangential_damping_ratio: 0.0}
+contact: {normal: hooke, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.0, limit_force: false, kn: 69335616.13673274, tangential_damping_ratio: 0.0}
 particles:
 - id: 1
   material: aluminium_oxide

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 3: cast iron sphere (R = 2.5 mm) on a rigid plane
 time: {dt: 2.5944471367018276e-08, duration: 2.1015021807284803e-05}
 materials:
   cast_iron: {youngs_modulus: 100000000000.0, poisson_ratio: 0.25, density: 7000.0}
-contact: {normal: hooke, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.0, kn: 26870562.615969624, tangential_damping_ratio: 0.0}
+contact: {normal: hooke, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.0, limit_force: false, kn: 26870562.615969624, tangential_damping_ratio: 0.0}
 particles:
 - id: 1
   material: cast_iron

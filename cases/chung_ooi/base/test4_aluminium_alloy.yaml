@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 4: aluminium alloy sphere (R = 2.5 mm) on a rigid
 time: {dt: 2.0045879781200065e-08, duration: 1.6237162622772054e-05}
 materials:
   aluminium_alloy: {youngs_modulus: 70000000000.0, poisson_ratio: 0.33, density: 2700.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.98, friction: 0.092}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.98, friction: 0.092, limit_force: true}
 particles:
 - id: 1
   material: aluminium_alloy

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 4: aluminium oxide sphere (R = 2.5 mm) on a rigid
 time: {dt: 1.2218479004244093e-08, duration: 9.896967993437717e-06}
 materials:
   aluminium_oxide: {youngs_modulus: 380000000000.0, poisson_ratio: 0.23, density: 4000.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.98, friction: 0.092}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.98, friction: 0.092, limit_force: true}
 particles:
 - id: 1
   material: aluminium_oxide

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 5: polyethylene sphere (R = 10 um) on a rigid pla
 time: {dt: 3.1322681909718226e-10, duration: 2.537137234687176e-07}
 materials:
   polyethylene: {youngs_modulus: 1000000000.0, poisson_ratio: 0.4, density: 1400.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.3}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.3, limit_force: true}
 particles:
 - id: 1
   material: polyethylene

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 5: steel sphere (R = 10 um) on a rigid plane, Vn 
 time: {dt: 7.621405991635847e-11, duration: 6.173338853225038e-08}
 materials:
   steel: {youngs_modulus: 208000000000.0, poisson_ratio: 0.3, density: 7850.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.3}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 1.0, friction: 0.3, limit_force: true}
 particles:
 - id: 1
   material: steel

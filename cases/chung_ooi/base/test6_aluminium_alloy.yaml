@@ -4,13 +4,13 @@ description: 'Chung & Ooi test 6: spinning aluminium alloy sphere (R = 0.1 m) on
 time: {dt: 1.4513123144659693e-06, duration: 0.0011755629747174352}
 materials:
   aluminium_alloy: {youngs_modulus: 70000000000.0, poisson_ratio: 0.33, density: 2700.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4, limit_force: true}
 particles:
 - id: 1
   material: aluminium_alloy
   radius: 0.1
   position: [0.0, 0.0, 0.10000290262462894]
-  velocity: [0.0, 0.0, -1.0]
+  velocity: [0.0, 0.0, -0.2]
   angular_velocity: [0.0, -0.17497732705184801, 0.0]
 walls:
 - type: plane

@@ -4,13 +4,13 @@ description: 'Chung & Ooi test 6: spinning nylon sphere (R = 0.1 m) on a rigid p
 time: {dt: 3.6125987233908334e-06, duration: 0.0029262049659465753}
 materials:
   nylon: {youngs_modulus: 2500000000.0, poisson_ratio: 0.4, density: 1000.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4, limit_force: true}
 particles:
 - id: 1
   material: nylon
   radius: 0.1
   position: [0.0, 0.0, 0.10000722519744679]
-  velocity: [0.0, 0.0, -1.0]
+  velocity: [0.0, 0.0, -0.2]
   angular_velocity: [0.0, -0.17497732705184801, 0.0]
 walls:
 - type: plane

@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 7: two aluminium alloy spheres (R = 0.1 m), 0.2 m
 time: {dt: 1.4513123144659693e-06, duration: 0.0011755629747174352}
 materials:
   aluminium_alloy: {youngs_modulus: 70000000000.0, poisson_ratio: 0.33, density: 2700.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4, limit_force: true}
 particles:
 - id: 1
   material: aluminium_alloy

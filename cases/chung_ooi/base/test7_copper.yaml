@@ -4,7 +4,7 @@ description: 'Chung & Ooi test 7: two copper spheres (R = 0.1 m), 0.2 m/s each, 
 time: {dt: 1.8735546579508551e-06, duration: 0.0015175792729401928}
 materials:
   copper: {youngs_modulus: 120000000000.0, poisson_ratio: 0.35, density: 8900.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4, limit_force: true}
 particles:
 - id: 1
   material: copper

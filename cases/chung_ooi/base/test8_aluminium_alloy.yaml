@@ -5,7 +5,7 @@ time: {dt: 1.5058072047536206e-06, duration: 0.0012197038358504329}
 materials:
   aluminium_alloy: {youngs_modulus: 70000000000.0, poisson_ratio: 0.33, density: 2700.0}
   aluminium_alloy_x1000: {youngs_modulus: 70000000000000.0, poisson_ratio: 0.33, density: 2700000.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4, limit_force: true}
 particles:
 - id: 1
   material: aluminium_alloy

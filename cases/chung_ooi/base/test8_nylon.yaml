@@ -5,7 +5,7 @@ time: {dt: 3.748247108043955e-06, duration: 0.003036080157515604}
 materials:
   nylon: {youngs_modulus: 2500000000.0, poisson_ratio: 0.4, density: 1000.0}
   nylon_x1000: {youngs_modulus: 2500000000000.0, poisson_ratio: 0.4, density: 1000000.0}
-contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4}
+contact: {normal: hertz, damping: liggghts, tangential: proposed, restitution: 0.5, friction: 0.4, limit_force: true}
 particles:
 - id: 1
   material: nylon
