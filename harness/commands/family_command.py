@@ -20,6 +20,7 @@ with 1 when a run fails or an oracle check fails (the ctest label `benchmark-pub
 """
 import argparse
 import json
+from concurrent.futures import ThreadPoolExecutor
 import math
 import time
 from pathlib import Path
@@ -49,6 +50,7 @@ def register(sub):
                                             f"{DEFAULT_OUT})")
     p.add_argument("--check", action="store_true", help="exit 1 when a run or an oracle check fails")
     p.add_argument("--keep-runs", action="store_true", help="keep every run directory under DIR/<family>/runs")
+    p.add_argument("--jobs", type=int, default=1, help="runs at a time (default 1; each run is one process)")
     p.set_defaults(func=run)
 
 
@@ -68,7 +70,7 @@ def run(args):
     failed = False
     for path in args.families:
         fam = family_file.load(path)
-        ok = run_family(fam, codes, models, out_root / fam.name, keep=args.keep_runs)
+        ok = run_family(fam, codes, models, out_root / fam.name, keep=args.keep_runs, jobs=max(1, args.jobs))
         failed = failed or not ok
     write_summary(out_root)
     return 1 if (failed and args.check) else 0
@@ -80,11 +82,14 @@ def write_summary(root: Path):
     paper's curves and (test 4) from the experiment (departures.csv, over the y span)."""
     rows = []
     for d in sorted(p for p in root.iterdir() if (p / "family.json").exists()):
-        meta = json.loads((d / "family.json").read_text())
         def read(name):
             f = d / name
             return pd.read_csv(f) if f.exists() and f.stat().st_size > 1 else pd.DataFrame()
-        orc, dep = read("oracles.csv"), read("departures.csv")
+        try:  # another process may be writing this family (ctest -j): skip what cannot be read
+            meta = json.loads((d / "family.json").read_text())
+            orc, dep = read("oracles.csv"), read("departures.csv")
+        except Exception:  # noqa: BLE001 (a half-written file of a concurrent run)
+            continue
         keys = set()
         for df in (orc, dep):
             if not df.empty:
@@ -110,7 +115,7 @@ def write_summary(root: Path):
     if not rows:
         return
     df = pd.DataFrame(rows).sort_values(["test", "family", "code", "model"])
-    df.to_csv(root / "summary.csv", index=False, float_format="%.6g")
+    _write_atomic(root / "summary.csv", df.to_csv(index=False, float_format="%.6g"))
     lines = ["# Chung & Ooi families: theory checks and departures", "",
              f"Departures are over the digitised series' y span; digitisation error {paper_departure.DIGITISATION_ERROR}.",
              "", "| test | family | code:model | theory passed | largest theory error | paper: max / mean (span) | "
@@ -126,14 +131,20 @@ def write_summary(root: Path):
         ex = (f"{_pct(r['experiment_max_over_span'])} / {_pct(r['experiment_mean_over_span'])}"
               if pd.notna(r.get("experiment_max_over_span")) else "-")
         lines.append(f"| {r['test']} | {r['family']} | {r['code']}:{r['model']} | {th} | {te} | {pp} | {ex} |")
-    (root / "summary.md").write_text("\n".join(lines) + "\n")
+    _write_atomic(root / "summary.md", "\n".join(lines) + "\n")
+
+
+def _write_atomic(path: Path, text: str):
+    tmp = path.with_name(f".{path.name}.{__import__('os').getpid()}.partial")
+    tmp.write_text(text)
+    tmp.replace(path)
 
 
 def _measure_and_curve(run):
     return chung_ooi.measure(run), chung_ooi.force_curve(run)
 
 
-def run_family(fam, codes, models, out: Path, keep=False, progress=print):
+def run_family(fam, codes, models, out: Path, keep=False, progress=print, jobs=1):
     """Runs and writes one family (module doc); returns True when every run and oracle check passed."""
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
@@ -141,26 +152,32 @@ def run_family(fam, codes, models, out: Path, keep=False, progress=print):
     case = resolved_case.resolve(fam.base, fam.points[0].overrides())
     pairs, notes = family_runs.pairs(codes, models, case.pair(0, 0))
     rows, failures, curves, seconds = [], [], {}, {}
-    for point in fam.points:
-        for code, model in pairs:
-            got, s = family_runs.run_point(fam, point, code, model, work, keep=keep, reader=_measure_and_curve)
-            seconds[f"{code}:{model}"] = seconds.get(f"{code}:{model}", 0.0) + s
-            if isinstance(got, str):
-                failures.append({"point": point.index, "value": point.value, "code": code, "model": model,
-                                 "error": got})
-                continue
-            measured, curve = got
-            row = {"family": fam.name, "test": fam.test, "material": fam.material, "variable": fam.variable,
-                   "value": point.value, "point": point.index, "code": code, "model": model}
-            row.update(measured)
-            if fam.test is not None:
-                row.update(chung_ooi_theory.theory_columns(fam, row))
-            rows.append(row)
-            if fam.test in (1, 2):
-                curves[(code, model)] = curve
-                (out / "curves").mkdir(exist_ok=True)
-                pd.DataFrame(curve, columns=["time_us", "overlap_um", "normal_force_kN"]).to_csv(
-                    out / "curves" / f"{code}__{model}__p{point.index:02d}.csv", index=False, float_format="%.10g")
+    tasks = [(point, code, model) for point in fam.points for code, model in pairs]
+
+    def one(task):
+        point, code, model = task
+        return family_runs.run_point(fam, point, code, model, work, keep=keep, reader=_measure_and_curve)
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        results = list(pool.map(one, tasks))  # in task order: the table's rows do not depend on --jobs
+    for (point, code, model), (got, s) in zip(tasks, results):
+        seconds[f"{code}:{model}"] = seconds.get(f"{code}:{model}", 0.0) + s
+        if isinstance(got, str):
+            failures.append({"point": point.index, "value": point.value, "code": code, "model": model,
+                             "error": got})
+            continue
+        measured, curve = got
+        row = {"family": fam.name, "test": fam.test, "material": fam.material, "variable": fam.variable,
+               "value": point.value, "point": point.index, "code": code, "model": model}
+        row.update(measured)
+        if fam.test is not None:
+            row.update(chung_ooi_theory.theory_columns(fam, row))
+        rows.append(row)
+        if fam.test in (1, 2):
+            curves[(code, model)] = curve
+            (out / "curves").mkdir(exist_ok=True)
+            pd.DataFrame(curve, columns=["time_us", "overlap_um", "normal_force_kN"]).to_csv(
+                out / "curves" / f"{code}__{model}__p{point.index:02d}.csv", index=False, float_format="%.10g")
     table = pd.DataFrame(rows)
     table.to_csv(out / "table.csv", index=False, float_format="%.12g")
     checks = chung_ooi_theory.check_family(fam, table) if (fam.test is not None and not table.empty) else []
@@ -179,7 +196,7 @@ def run_family(fam, codes, models, out: Path, keep=False, progress=print):
             "pairs": [f"{c}:{m}" for c, m in pairs], "skipped": notes, "failures": failures,
             "oracle_checks": len(checks), "oracle_failures": n_fail_checks, "known_deviations": n_known,
             "seconds_by_pair": seconds, "seconds": time.perf_counter() - t0}
-    (out / "family.json").write_text(json.dumps(meta, indent=1) + "\n")
+    _write_atomic(out / "family.json", json.dumps(meta, indent=1) + "\n")
     progress(f"family {fam.name}: {len(rows)} runs ({len(failures)} failed), oracle checks "
              f"{len(checks) - n_fail_checks - n_known}/{len(checks)} passed, {n_known} known deviations, "
              f"{meta['seconds']:.1f} s")

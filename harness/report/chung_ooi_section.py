@@ -236,8 +236,6 @@ def _figure_panels(test, fams, path):
             ax.grid(alpha=0.3)
             if nrows > 1:
                 ax.set_title(group[0][0].material, fontsize=9)
-            if test in (6, 8) and col == 0:
-                ax.set_xlim(0, 6)
             if test in (6, 8) and col == 1:
                 ax.set_xlim(0, 8)
                 ax.set_ylim(-4, 12)
