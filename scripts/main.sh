@@ -10,6 +10,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 ./build/bin/demv suite --out runs/suite cases/*.yaml
+# the Chung & Ooi (2011) families with every native model (runs/families; about 3 minutes on 2 idle cores)
+./build/bin/harness family cases/chung_ooi/*.yaml --codes native --jobs 2 --out runs/families
 if [ "${DEMV_FULL:-0}" = "1" ]; then
   ./build/bin/harness sweep cases/oblique_binary_45.yaml --codes native,liggghts,lammps
   ./build/bin/harness sweep cases/oblique_wall_30.yaml --codes native,liggghts,lammps
