@@ -100,5 +100,14 @@ class Departure(unittest.TestCase):
         self.assertAlmostEqual(mean, 0.05)
 
 
+class ReportSections(unittest.TestCase):
+    def test_eight_sections_without_output(self):
+        from harness.report.chung_ooi_section import sections_html
+        with tempfile.TemporaryDirectory() as d:
+            h = sections_html(Path(d), Path(d) / "fig")
+        for k in range(1, 9):
+            self.assertIn(f'id="chung-ooi-test-{k}"', h)
+
+
 if __name__ == "__main__":
     unittest.main()
