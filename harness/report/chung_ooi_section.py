@@ -150,7 +150,7 @@ def _theory_curve(fam, x, y):
                       else b1.radius * a["w1"] / (mu * vn))
     else:  # 6, 8: spin only
         vn = 0.2
-        for th in np.linspace(1, 89.5, 400):
+        for th in np.linspace(4.5, 89.5, 400):  # the families' range, 5-85 degrees
             vct = vn * math.tan(math.radians(th))
             a, _ = theory.rigid_impact(b1, b2, mu, e, vn, 0.0, vct, -vct / b1.radius)
             if x == "x_3p5_mu_1pe_vn_over_vt":
@@ -236,6 +236,8 @@ def _figure_panels(test, fams, path):
             ax.grid(alpha=0.3)
             if nrows > 1:
                 ax.set_title(group[0][0].material, fontsize=9)
+            if test in (6, 8) and col == 0:
+                ax.set_xscale("log")  # x = 2.1 / tan(theta) spans 0.18-24 over 5-85 degrees
             if test in (6, 8) and col == 1:
                 ax.set_xlim(0, 8)
                 ax.set_ylim(-4, 12)
