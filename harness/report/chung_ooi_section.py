@@ -10,7 +10,12 @@ reads DIR/<family>/{table.csv, oracles.csv, departures.csv, family.json, curves/
 digitised curves (and the Kharaz 2001 experiment, test 4; FEM, test 5), every code and model of the
 families, the theory curves of MODEL.md §8, axes in the paper's normalisations and units, the legend
 outside the data; then the oracle results and the departures from the paper. A test without output gets
-a section saying so.
+a section saying so. `sections_markdown(...)` (same arguments) gives the same sections as markdown for
+report.md (headings "## Test N: ...", the figure link, one table per test).
+
+The main job (scripts/main.sh) writes the families into runs/families:
+
+    ./build/bin/harness family cases/chung_ooi/*.yaml --codes native --jobs 2 --out runs/families
 """
 import html
 import math
@@ -325,3 +330,39 @@ def sections_html(families_dir: Path, figure_dir: Path = None, figure_href: str 
     figure_dir = Path(figure_dir) if figure_dir else families_dir / "figures"
     by_test = _families(families_dir)
     return "\n".join(section_html(t, by_test.get(t, []), figure_dir, figure_href) for t in range(1, 9))
+
+
+def sections_markdown(families_dir: Path, figure_dir: Path = None, figure_href: str = "chung_ooi") -> str:
+    """The same eight sections as markdown (for report.md): heading, figure link, the theory checks and the
+    departures per family and code:model. Draws the figures too (as sections_html does)."""
+    families_dir = Path(families_dir)
+    figure_dir = Path(figure_dir) if figure_dir else families_dir / "figures"
+    by_test = _families(families_dir)
+    out = []
+    for test in range(1, 9):
+        fams = by_test.get(test, [])
+        out += [f"## {TITLES[test]}", ""]
+        if not fams:
+            out += [f"No family output for this test: run `harness family cases/chung_ooi/test{test}_*.yaml`.", ""]
+            continue
+        figure_dir.mkdir(parents=True, exist_ok=True)
+        png = figure_dir / f"chung_ooi_test{test}.png"
+        (_figure_hertz if test in (1, 2) else _figure_panels)(test, fams, png)
+        out += [f"![{TITLES[test]}]({figure_href}/{png.name})", "",
+                "| family | code:model | theory checks passed | largest theory error | largest departure from the "
+                "paper (of the y span) |", "|---|---|---|---|---|"]
+        for fam, d, table, oracles, deps, meta in fams:
+            keys = list(dict.fromkeys(zip(table.code, table.model))) if not table.empty else []
+            for code, model in keys:
+                o = oracles[(oracles.code == code) & (oracles.model == model)] if not oracles.empty else oracles
+                dp = deps[(deps.code == code) & (deps.model == model)] if not deps.empty else deps
+                passed = f"{int(o.passed.sum())}/{len(o)}" if len(o) else "-"
+                known = int((o.known_deviation.fillna("") != "").sum()) if len(o) and "known_deviation" in o else 0
+                if known:
+                    passed += f" ({known} known deviations)"
+                worst = _g(o.error.max()) if len(o) else "-"
+                dep = (f"{100 * dp.max_over_span.max():.1f} %" if len(dp) and dp.max_over_span.notna().any()
+                       else "-")
+                out.append(f"| {fam.name} | {code}:{model} | {passed} | {worst} | {dep} |")
+        out += ["", f"Digitisation error of the paper's curves: {paper_departure.DIGITISATION_ERROR}.", ""]
+    return "\n".join(out)
