@@ -126,3 +126,11 @@ foreach(f ${DEMV_FAMILIES})
             --out ${CMAKE_BINARY_DIR}/benchmark-published)
   set_tests_properties(benchmark-published.${stem} PROPERTIES LABELS benchmark-published)
 endforeach()
+# where the reference codes are cheap (one impact per model): tests 1 and 2 through LIGGGHTS and LAMMPS too,
+# which checks the rigid-plane mapping of both codes against the Hertz theory
+foreach(stem test1_glass test2_aluminium_alloy)
+  add_test(NAME benchmark-published.${stem}.reference
+    COMMAND ${CMAKE_BINARY_DIR}/bin/harness family ${PROJECT_SOURCE_DIR}/cases/chung_ooi/${stem}.yaml
+            --codes liggghts,lammps --check --out ${CMAKE_BINARY_DIR}/benchmark-published-reference)
+  set_tests_properties(benchmark-published.${stem}.reference PROPERTIES LABELS benchmark-published)
+endforeach()
