@@ -1,4 +1,4 @@
-"""`harness family FAMILY.yaml ... [--codes native,liggghts,lammps] [--models m1,m2] [--out DIR] [--check] [--keep-runs]`
+"""`harness family FAMILY.yaml ... [--codes native,liggghts,lammps] [--models m1,m2] [--out DIR] [--check] [--keep-runs] [--jobs N]`
 
 Runs a case family (a base case and a sweep of `--set` overrides: cases/README.md, "Families") with every
 code and tangential model of the selection that the codes offer for the case's normal law (the model
@@ -14,6 +14,11 @@ writes into DIR/<family name>/ (default DIR: runs/families):
   departures.md    the same as a table, with the digitisation error beside it
   curves/          tests 1 and 2: each run's force curve (time_us, overlap_um, normal_force_kN)
   family.json      the family, the pairs run and skipped, run times, failures
+
+and DIR/summary.csv, DIR/summary.md over every family folder in DIR: per test, family, code and model, the
+largest error against the theory (with the known deviations counted) and the largest and mean departure
+from the paper's curves and from the experiment, over the y span. --jobs N runs N runs at a time (threads,
+each run one process); the rows come in the same order for every N.
 
 Prints one line per family (runs, failures, oracle checks passed, seconds). With --check the command exits
 with 1 when a run fails or an oracle check fails (the ctest label `benchmark-published` runs it so).
