@@ -3,8 +3,8 @@ import argparse
 import sys
 
 from harness.commands import (baseline_command, bench_command, cases_command, compare_command, diff_command,
-                              list_tests_command, replicas_command, report_command, run_command, stability_command,
-                              sweep_command, verify_command)
+                              family_command, list_tests_command, replicas_command, report_command, run_command,
+                              stability_command, sweep_command, verify_command)
 from harness.core.errors import HarnessError
 
 
@@ -23,6 +23,7 @@ def build_parser():
     bench_command.register(sub)
     diff_command.register(sub)
     cases_command.register(sub)
+    family_command.register(sub)
     return parser
 
 
