@@ -24,7 +24,7 @@ from harness.bench import tables as bench_tables
 from harness.core import models as registry
 from harness.core import paths
 from harness.execution.case_runs import print_progress
-from harness.report import findings, matrices, plots, provenance
+from harness.report import chung_ooi_section, findings, matrices, plots, provenance
 from harness.report.digest import digest
 from harness.report.report_writer import Report, slug
 from harness.report.tables import diff_rows, friction_limit_of, observable_rows
@@ -45,6 +45,8 @@ def register(sub):
                    help="harness stability output to include (default runs/stability)")
     p.add_argument("--bench", type=Path, default=paths.REPO / "runs" / "bench",
                    help="harness bench output to include (default runs/bench)")
+    p.add_argument("--families", type=Path, default=paths.REPO / "runs" / "families",
+                   help="harness family outputs of cases/chung_ooi/ to include (default runs/families)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                    help="cases run at a time, each in its own process (default: the number of cores); the "
                         "report is the same for every value")
@@ -235,10 +237,28 @@ def _studies(report, args, out):
     else:
         report.paragraph("No stability output in `" + str(args.stability) + "`: `build/bin/harness stability` "
                          "writes one (the main job runs a small one; `DEMV_FULL=1` the full study).")
+    _chung_ooi(report, args, out)
     bench = bench_tables.report_section(args.bench)
     if bench:
         report.heading("Performance", 2, anchor="performance")
         report.markdown(bench)
+
+
+def _chung_ooi(report, args, out):
+    """The eight published benchmark tests (Chung & Ooi 2011; cases/chung_ooi/, model/MODEL.md §8), one
+    sub-section each; a test without family output says which command makes it."""
+    report.heading("Chung & Ooi benchmarks", 2, anchor="chung-ooi")
+    report.paragraph("The eight benchmark tests of Chung and Ooi (2011, Granular Matter 13:643-656), each a family "
+                     "of runs (`build/bin/harness family cases/chung_ooi/*.yaml`), against the theory where it is "
+                     "exact, the paper's digitised curves and, for test 4, the experiment of Kharaz, Gorham and "
+                     "Salman (2001). Data and their source: `cases/chung_ooi/data/SOURCE.md`.")
+    html_text = chung_ooi_section.sections_html(args.families, figure_dir=out / "chung_ooi", figure_href="chung_ooi")
+    md_text = chung_ooi_section.sections_markdown(args.families, figure_dir=out / "chung_ooi",
+                                                  figure_href="chung_ooi")
+    for test, title in chung_ooi_section.TITLES.items():
+        a = report.anchor(f"chung-ooi-test-{test}")
+        report.toc.append((a, title.split(":")[0], 3))
+    report.raw(html_text, md_text)
 
 
 def _study_caption(stem, case=""):

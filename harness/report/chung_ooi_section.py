@@ -255,7 +255,7 @@ def _figure_panels(test, fams, path):
 def _table_html(header, rows):
     h = "".join(f"<th>{html.escape(str(c))}</th>" for c in header)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in rows)
-    return f"<table><tr>{h}</tr>{body}</table>"
+    return f'<div class="scroll"><table><tr>{h}</tr>{body}</table></div>'
 
 
 def _g(x):
@@ -296,7 +296,7 @@ def _departure_html(fams):
 
 def section_html(test, fams, figure_dir: Path, figure_href: str):
     title = TITLES[test]
-    parts = [f'<section id="chung-ooi-test-{test}">', f"<h2>{html.escape(title)}</h2>"]
+    parts = [f'<section id="chung-ooi-test-{test}">', f"<h3>{html.escape(title)}</h3>"]
     if not fams:
         parts.append("<p>No family output for this test: run <code>harness family cases/chung_ooi/test"
                      f"{test}_*.yaml</code>.</p></section>")
@@ -310,13 +310,16 @@ def section_html(test, fams, figure_dir: Path, figure_href: str):
     desc = "; ".join(f"{f.name}: {html.escape(f.description)} ({len(m.get('pairs', []))} code:model pairs, "
                      f"{m.get('seconds', float('nan')):.0f} s)" for f, d, t, o, dp, m in fams)
     parts.append(f"<p>{desc}. Parameters: <code>cases/chung_ooi/data/parameters.csv</code>; theory: "
-                 "MODEL.md §8.</p>")
+                 "model/MODEL.md §8.</p>")
     skipped = sorted({s for *_x, m in fams for s in m.get("skipped", [])})
     if skipped:
         parts.append("<p>" + html.escape("; ".join(skipped)) + "</p>")
-    parts.append(f'<img src="{figure_href}/{png.name}" alt="{html.escape(title)}">')
-    parts.append("<h3>Theory checks (where the theory is exact)</h3>" + _oracle_html(fams))
-    parts.append("<h3>Departure from the paper</h3><p>A result, not a check; the digitisation error is "
+    parts.append(f'<figure><img src="{figure_href}/{png.name}" alt="{html.escape(title)}"><figcaption>'
+                 f"{html.escape(title)}: the paper's digitised curves and, for test 4, the experiment (markers), "
+                 "every code and model of the families (lines), and the theory (black), under the paper's "
+                 "normalisations.</figcaption></figure>")
+    parts.append("<h4>Theory checks (where the theory is exact)</h4>" + _oracle_html(fams))
+    parts.append("<h4>Departure from the paper</h4><p>A result, not a check; the digitisation error is "
                  f"{paper_departure.DIGITISATION_ERROR}. Test 8's case A and B are not established "
                  "(data/README.md).</p>" + _departure_html(fams))
     parts.append("</section>")
