@@ -29,6 +29,21 @@ BINARIES = {
 }
 
 
+#: `tangential proposed` for LIGGGHTS (model/liggghts): preloaded into the stock binary
+PLUGIN_NAME = "libdemv_liggghts.so"
+
+
+def plugin_path() -> Path:
+    """The built LIGGGHTS plugin; a HarnessError saying how to build it when it is missing."""
+    from harness.core import paths
+    lib = Path(os.environ.get("DEMV_LIGGGHTS_PLUGIN", paths.BUILD / "lib" / PLUGIN_NAME))
+    if not lib.is_file():
+        raise HarnessError(f"LIGGGHTS `tangential proposed` needs the plugin {lib}, which is not built: install "
+                           "the LIGGGHTS headers (apt-get install libliggghts-dev, or bash scripts/setup.sh) and "
+                           "build (bash scripts/build.sh; CMake builds model/liggghts when it finds them)")
+    return lib
+
+
 @dataclass
 class CodeRun:
     binary: str
@@ -76,11 +91,14 @@ def read_version(directory: Path, code: str) -> str:
     return f"unknown ({code}: no version line in the log)"
 
 
-def run_code(code: str, script: str, directory: Path) -> CodeRun:
+def run_code(code: str, script: str, directory: Path, preload=None) -> CodeRun:
+    """Runs the binary on `script` in `directory`; `preload`: a shared library (the plugin) put in LD_PRELOAD."""
     binary = find_binary(code)
     directory = Path(directory)
     (directory / INPUT_FILE).write_text(script)
     env = dict(os.environ)
+    if preload:
+        env["LD_PRELOAD"] = str(preload)
     env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
     env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     env["OMP_NUM_THREADS"] = "1"
@@ -104,30 +122,34 @@ CACHE_ENV = "DEMV_REFERENCE_CACHE"
 CACHE_META = "demv-cache.json"
 
 
-def _cache_key(code: str, binary: str, script: str) -> str:
+def _cache_key(code: str, binary: str, script: str, preload=None) -> str:
     st = os.stat(binary)
+    parts = [code, os.path.realpath(binary), str(st.st_size), str(st.st_mtime_ns), script]
+    if preload:
+        pst = os.stat(preload)
+        parts += [os.path.realpath(preload), str(pst.st_size), str(pst.st_mtime_ns)]
     h = hashlib.sha256()
-    for part in (code, os.path.realpath(binary), str(st.st_size), str(st.st_mtime_ns), script):
+    for part in parts:
         h.update(part.encode())
         h.update(b"\0")
     return h.hexdigest()[:32]
 
 
-def run_code_cached(code: str, script: str, directory: Path) -> CodeRun:
+def run_code_cached(code: str, script: str, directory: Path, preload=None) -> CodeRun:
     """run_code, or its earlier result from the cache named by DEMV_REFERENCE_CACHE (copied into
     `directory`). Concurrent callers of one run wait for the first (a lock per run)."""
     root = os.environ.get(CACHE_ENV)
     if not root:
-        return run_code(code, script, directory)
+        return run_code(code, script, directory, preload)
     binary = find_binary(code)
     root = Path(root)
     root.mkdir(parents=True, exist_ok=True)
-    key = _cache_key(code, binary, script)
+    key = _cache_key(code, binary, script, preload)
     entry = root / key
     with open(root / f"{key}.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not (entry / CACHE_META).exists():
-            run = run_code(code, script, directory)
+            run = run_code(code, script, directory, preload)
             tmp = root / f".{key}.partial"
             shutil.rmtree(tmp, ignore_errors=True)
             shutil.copytree(directory, tmp)

@@ -13,6 +13,10 @@ from .input_common import script as skeleton
 from .parameter_mapping import num
 
 PAIR_COLUMNS = ["id1", "id2", "periodic", "shear1", "shear2", "shear3", "delta"]
+# values of a pair's contact history: `tangential history` shear (3); `tangential proposed` with
+# energy_ledger on (model/liggghts/tangential_model_proposed.h): F_e (3), the step of the last
+# evaluation, then 14 values of the ledger. The dump takes the first three and the overlap after them.
+HISTORY_SIZE = {"history": 3, "proposed": 4 + 14}
 
 
 def wall_fix_id(w: int) -> str:
@@ -43,7 +47,7 @@ def material_fixes(mapping):
 def script(case, mapping) -> str:
     nt = len(mapping.types)
     settings = " ".join(f"{k} {v}" for k, v in mapping.settings)
-    model = f"model {mapping.model} tangential history"
+    model = f"model {mapping.model} tangential {mapping.tangential}"
     contact = ["# materials and contact parameters (parameter_mapping.py)"] + material_fixes(mapping)
     contact += [f"pair_style gran {model} {settings}", "pair_coeff * *"]
     walls = ["# walls: primitive planes, the force of the step stored per atom (store_force)"] if case.walls else []
@@ -63,6 +67,7 @@ def script(case, mapping) -> str:
         atom_columns=cols, atom_format='"%d' + " %.16e" * (len(cols) - 1) + '"',
         pair_dump=["compute cpl all pair/gran/local id history delta",
                    f"dump dl all local 1 {PAIRS_DUMP} "
-                   + " ".join(f"c_cpl[{k}]" for k in range(1, len(PAIR_COLUMNS) + 1)),
+                   + " ".join(f"c_cpl[{k}]" for k in range(1, len(PAIR_COLUMNS)))
+                   + f" c_cpl[{3 + HISTORY_SIZE[mapping.tangential] + 1}]",
                    'dump_modify dl format "%.0f %.0f %.0f' + " %.16e" * (len(PAIR_COLUMNS) - 3) + '"'],
         thermo=[command("thermo_style", "custom step atoms ke", pad=False)]))

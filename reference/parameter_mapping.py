@@ -10,7 +10,11 @@ src/GRANULAR) and was measured where the name says something else (README.md).
 
 LIGGGHTS 3.8.0 (`pair_style gran`, `fix wall/gran ... primitive`)
 -----------------------------------------------------------------
-Only `tangential history` (native liggghts_history) is offered.
+`tangential history` (native liggghts_history), and `tangential proposed`
+(native proposed: the plugin of model/liggghts, build/lib/libdemv_liggghts.so,
+preloaded into the stock binary) with `coulomb_check_total off|on` from
+contact.coulomb_check (elastic|total) and `energy_ledger on`; its k_t, gamma_t
+and F_n are LIGGGHTS' normal model's, as for `tangential history`.
 * hertz + damping liggghts -> `model hertz` (normal_model_hertz.h):
     youngsModulus, poissonsRatio per atom type (E*, G* are mixed by LIGGGHTS
     with the native formulas), coefficientRestitution e per type pair
@@ -78,7 +82,7 @@ from harness.core.errors import HarnessError
 
 # the codes' keyword of each tangential model they offer (which they offer, with which normal law: the model
 # registry, harness/core/models.py)
-LIGGGHTS_TANGENTIAL = {"liggghts_history": "history"}
+LIGGGHTS_TANGENTIAL = {"liggghts_history": "history", "proposed": "proposed"}
 LAMMPS_TANGENTIAL = {
     "lammps_linear_history": "linear_history",
     "lammps_mindlin": "mindlin",
@@ -229,6 +233,7 @@ class LiggghtsMapping:
     per_type_pair: Dict[str, List[List[float]]]
     hard_particles: bool
     notes: List[MappingNote] = field(default_factory=list)
+    tangential: str = "history"  # the `tangential` keyword: history | proposed (the plugin, model/liggghts)
 
 
 @dataclass
@@ -281,7 +286,7 @@ def check_offered(code, case, keywords):
 
 
 def liggghts_mapping(case) -> LiggghtsMapping:
-    check_offered("liggghts", case, LIGGGHTS_TANGENTIAL)
+    tangential = check_offered("liggghts", case, LIGGGHTS_TANGENTIAL)
     pairs = [case.pair(a, b) for a in range(len(case.materials)) for b in range(len(case.materials))]
     normal = pairs[0].normal
     damping = pairs[0].damping
@@ -384,6 +389,11 @@ def liggghts_mapping(case) -> LiggghtsMapping:
     if model == "hooke/stiffness":
         settings.append(("absolute_damping", "on"))
     settings.append(("limitForce", "on" if pairs[0].limit_force else "off"))
+    if tangential == "proposed":
+        # the plugin's settings (model/liggghts/tangential_model_proposed.h); the ledger on so that its
+        # per-atom energy terms exist in the run (energy.csv itself comes from the replay, as for every code)
+        settings.append(("coulomb_check_total", "on" if case.coulomb_check == "total" else "off"))
+        settings.append(("energy_ledger", "on"))
 
     p0 = pairs[0]
     if model == "hertz":
@@ -412,8 +422,14 @@ def liggghts_mapping(case) -> LiggghtsMapping:
             MappingNote("atom types", f"{nt}", "one per (material, mass) and per wall material: one m* per type pair"),
         ]
     notes.append(MappingNote("coefficientFriction", num(case.friction), "F_lim = mu |F_n| (total normal force)"))
+    if tangential == "proposed":
+        notes.append(MappingNote("tangential", "proposed coulomb_check_total "
+                                 + ("on" if case.coulomb_check == "total" else "off") + " energy_ledger on",
+                                 "model/liggghts: the kernel's ProposedTangential with LIGGGHTS' k_t, gamma_t, "
+                                 "F_n; F_lim = mu max(F_n, 0)"))
     return LiggghtsMapping(model, settings, types, particle_type, wall_type, per_type, ptp,
-                           hard_particles=any(m.youngs_modulus > 1e9 for m in case.materials), notes=notes)
+                           hard_particles=any(m.youngs_modulus > 1e9 for m in case.materials), notes=notes,
+                           tangential=tangential)
 
 
 # ---- LAMMPS ----------------------------------------------------------------------

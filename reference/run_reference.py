@@ -133,10 +133,11 @@ def run(case_path, code, overrides, out_dir, quiet=False):
     else:
         raise HarnessError(f"unknown reference code '{code}' (valid: liggghts, lammps)")
     code_runner.find_binary(code)
+    preload = code_runner.plugin_path() if code == "liggghts" and mapping.tangential == "proposed" else None
     work = Path(tempfile.mkdtemp(prefix=f"demv-{code}-{case.name}-"))
     keep = bool(os.environ.get("DEMV_KEEP_REFERENCE_RUN"))
     try:
-        code_run = code_runner.run_code_cached(code, script, work)
+        code_run = code_runner.run_code_cached(code, script, work, preload)
         try:
             data = load_liggghts(case, work) if code == "liggghts" else load_lammps(case, mapping, work)
         except DumpError as e:

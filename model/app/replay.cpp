@@ -215,9 +215,16 @@ ReplayRun replay_case(const Case& c, ReferenceCode code, const fs::path& steps_f
     const TangentialKind kind = c.contact.model.tangential;
     const std::string name(tangential_name(kind));
     if (code == ReferenceCode::liggghts) {
-      if (kind != TangentialKind::liggghts_history)
-        throw std::runtime_error("a LIGGGHTS run replays only contact.tangential=liggghts_history, not " + name);
-      run = replay_model(scene, LiggghtsHistoryTangential{}, code, features, reader, h, writer, c.steps);
+      if (kind == TangentialKind::proposed) {  // `tangential proposed` (model/liggghts)
+        ProposedTangential model;
+        model.check = c.contact.model.coulomb_check;
+        run = replay_model(scene, model, code, features, reader, h, writer, c.steps);
+      } else if (kind == TangentialKind::liggghts_history) {
+        run = replay_model(scene, LiggghtsHistoryTangential{}, code, features, reader, h, writer, c.steps);
+      } else {
+        throw std::runtime_error("a LIGGGHTS run replays only contact.tangential=liggghts_history or proposed, not " +
+                                 name);
+      }
     } else {
       switch (kind) {
         case TangentialKind::lammps_linear_history:

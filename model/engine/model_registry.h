@@ -58,7 +58,8 @@ inline constexpr std::array<TangentialModelInfo, 9> kTangentialModels = [] {
       info<ProposedTangential>(
           TangentialKind::proposed,
           "incremental elastic force, elastic/slip split at the sub-step of the limit, Coulomb on F_e",
-          "elastic force F_e", "mu max(F_n, 0)", "elastic"),
+          "elastic force F_e", "mu max(F_n, 0)", "elastic",
+          {offer("liggghts", "hertz", "hooke")}, 1),  // `tangential proposed`: model/liggghts (libdemv_liggghts)
       info<LiggghtsHistoryTangential>(
           TangentialKind::liggghts_history,
           "LIGGGHTS 3.8.0 tangential history: projected shear displacement, rescaled on slip",

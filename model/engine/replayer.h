@@ -12,7 +12,8 @@
 //     sum_pairs F = f - m g - F_walls,   sum_pairs -c n x F = T - T_walls
 //   normal force of the step by the kernel's normal slot (normal_force.h) from the
 //   overlap and the half-step normal velocity; F_t = F - F_n n
-//   elastic force F_e from the code's history (CodeHistory): LIGGGHTS F_e = -k_t s,
+//   elastic force F_e from the code's history (CodeHistory): LIGGGHTS F_e = -k_t s
+//   (`tangential proposed` of model/liggghts: F_e, its history),
 //   LAMMPS F_e = F_t + gamma_t v_t (-k_t h, or h for the /force models, in stick
 //   and in slip alike: the slip reset makes -k_t h - gamma_t v_t = F_lim t)
 //   slip state, lambda and the elastic force carried into the step: the replica
@@ -296,7 +297,10 @@ class Replayer {
     // the code's own elastic force, and its history carried to the next step
     Vec3 fe = Vec3::Zero();
     if constexpr (T::history_size > 0) {
-      if (code_ == ReferenceCode::liggghts) {
+      if (code_ == ReferenceCode::liggghts && kForceHistory) {
+        fe = c.code_history;  // `tangential proposed` (model/liggghts): the history is F_e itself
+        store_vec(rec.history, c.code_history);
+      } else if (code_ == ReferenceCode::liggghts) {
         fe = (to.state != SlipState::stick && !update) ? ft : Vec3(-ts.kt * c.code_history);
         store_vec(rec.history, c.code_history);
       } else {

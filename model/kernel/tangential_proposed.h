@@ -33,6 +33,7 @@ struct ProposedTangential : MindlinStiffness {
   static constexpr std::size_t history_size = 3;
   static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "proposed";
+  static constexpr bool force_history = true;  // the history is the elastic force itself (the replay reads it so)
 
   CoulombCheck check = CoulombCheck::elastic;
 

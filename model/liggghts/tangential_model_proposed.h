@@ -1,0 +1,316 @@
+// tangential_model_proposed.h — `tangential proposed` for LIGGGHTS 3.8.0: the
+// proposed model of model/MODEL.md §4 as a LIGGGHTS tangential model, a thin
+// adapter around the kernel the native engine uses
+// (model/kernel/tangential_proposed.h: ProposedTangential::evaluate, with its
+// Coulomb check and slip fraction; model/kernel/tangential_ledger.h and
+// contact_frame.h for the energy ledger of MODEL.md §5).
+//
+//   history F_e (3), rotated into the tangent plane keeping its magnitude (§4.1)
+//   dF_e = -k_t v_t dt, F_v = -gamma_t v_t, F_lim = mu max(F_n, 0)      (§4.2)
+//   coulomb_check_total off: |F_e + dF_e| <= F_lim (§4.4), sub-step lambda (§4.3),
+//                           F_t = F_e + lambda F_v (§4.5)
+//   coulomb_check_total on : the total trial force is checked (§4.6)
+//   torque on i: -(R_i - delta/2) n x F_t, on j: -(R_j - delta/2) n x F_t
+//     (LIGGGHTS' cri, crj; the native `liggghts` arms, MODEL.md §1)
+// What LIGGGHTS gives the model: n (en), v_t (vtr), k_t and gamma_t of the
+// normal model (hertz: 8 G* a and -2 sqrt(5/6) beta sqrt(S_t m*); the
+// /stiffness models: as given), F_n (after limitForce), mu (coeffFrict).
+//
+// energy_ledger on (ledger_atoms.h): per contact
+//   pe_normal = U(delta) (model/kernel/normal_elastic.h), pe_tangential =
+//   |F_e|^2/(2 k_t), coupling and diss_friction (tangential_ledger.h), the
+//   viscous power -F_d n . v_r - F_v . v_t at the full steps, trapezoidal,
+//   lost_at_separation = |F_prev|^2/(2 k_t,prev) - 1/2 F_prev . v_t dt
+//   (contact_book.h). The ledger's history lives in the contact history only
+//   when it is on, and its code is a second instantiation of the evaluation
+//   (`evaluate<true>`), so with the ledger off the inner loop has none of it.
+// A contact not evaluated at the previous step starts from an empty spring,
+// as a native contact does (a separation that LIGGGHTS did not report).
+#pragma once
+
+#include <cmath>
+#include <span>
+
+#include "model/kernel/contact_frame.h"
+#include "model/kernel/normal_elastic.h"
+#include "model/kernel/tangential_ledger.h"
+#include "model/kernel/tangential_proposed.h"
+
+#include "atom.h"
+#include "contact_models.h"
+#include "error.h"
+#include "force.h"
+#include "global_properties.h"
+#include "neighbor.h"
+#include "tangential_model_base.h"
+#include "update.h"
+
+#include "ledger_atoms.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+/// The id of `tangential proposed` (LIGGGHTS' own use 0, 1, 2 and 4; ids are 6 bits).
+static const int TANGENTIAL_PROPOSED = 40;
+
+/// The normal law of the contact model being built (set by the creators in
+/// register.cpp just before they construct it): the ledger's U(delta).
+enum class DemvNormalLaw { linear, hertz };
+inline DemvNormalLaw& demv_normal_law_being_built() {
+  static DemvNormalLaw law = DemvNormalLaw::hertz;
+  return law;
+}
+
+template <>
+class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
+  // contact history: the elastic force, the step of the last evaluation
+  enum : int { kFe = 0, kLastStep = 3, kBaseSize = 4 };
+  // with the ledger, after the base: k_t and overlap of the last evaluation,
+  // the normal of the last evaluation, its applied normal damping force and
+  // tangential viscous force, their power with the half-step velocities of
+  // that evaluation, the full-step power of the step before, a pending flag
+  enum : int { kKtPrev = 0, kDeltaPrev, kN, kFdn = kN + 3, kFv, kPaN = kFv + 3, kPaT, kPfN, kPfT, kPending,
+               kLedgerSize };
+
+ public:
+  TangentialModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
+      : TangentialModelBase(lmp, hsetup, c), cmb_(c), normal_law_(demv_normal_law_being_built()) {
+    offset_ = hsetup->add_history_value("demv_fe_x", "1");
+    hsetup->add_history_value("demv_fe_y", "1");
+    hsetup->add_history_value("demv_fe_z", "1");
+    hsetup->add_history_value("demv_last_step", "0");
+  }
+
+  void registerSettings(Settings& settings) override {
+    settings.registerOnOff("coulomb_check_total", coulomb_check_total_, false);
+    settings.registerOnOff("energy_ledger", energy_ledger_, false);
+  }
+
+  void postSettings(IContactHistorySetup* hsetup, ContactModelBase*) override {
+    kernel_.check = coulomb_check_total_ ? demv::CoulombCheck::total : demv::CoulombCheck::elastic;
+    if (!energy_ledger_) return;
+    static const char* names[kLedgerSize] = {"demv_kt_prev", "demv_delta_prev", "demv_n_x", "demv_n_y", "demv_n_z",
+                                             "demv_fdn", "demv_fv_x", "demv_fv_y", "demv_fv_z", "demv_pa_n",
+                                             "demv_pa_t", "demv_pf_n", "demv_pf_t", "demv_pending"};
+    static const char* flips[kLedgerSize] = {"0", "0", "1", "1", "1", "0", "1", "1", "1", "0", "0", "0", "0", "0"};
+    ledger_offset_ = hsetup->add_history_value(names[0], flips[0]);
+    for (int k = 1; k < kLedgerSize; ++k) hsetup->add_history_value(names[k], flips[k]);
+    demv::liggghts::ledger_atoms().connect(lmp);
+    // surfacesClose for pairs just apart, where the separation is booked
+    neighbor->register_contact_dist_factor(1.05);
+  }
+
+  void connectToProperties(PropertyRegistry& registry) override {
+    registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
+    registry.connect("coeffFrict", coeffFrict_, "tangential_model proposed");
+    if (energy_ledger_ && force->newton_pair == 0 && comm->nprocs > 1 && !comm->ghost_velocity)
+      error->all(FLERR, "tangential proposed energy_ledger on needs ghost velocities (comm_modify vel yes)");
+  }
+
+  void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) override {
+    if (energy_ledger_) demv::liggghts::ledger_atoms().begin_step();
+  }
+  void endPass(SurfacesIntersectData&, ForceData&, ForceData&) override {}
+
+  void surfacesIntersect(const SurfacesIntersectData& sidata, ForceData& i_forces, ForceData& j_forces) override {
+    if (energy_ledger_) {
+      evaluate<true>(sidata, i_forces, j_forces);
+    } else {
+      evaluate<false>(sidata, i_forces, j_forces);
+    }
+  }
+
+  void surfacesClose(SurfacesCloseData& scdata, ForceData&, ForceData&) override {
+    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
+    if (!scdata.contact_history) return;
+    double* const h = &scdata.contact_history[offset_];
+    if (energy_ledger_ && scdata.computeflag && scdata.shearupdate) book_separation(scdata, h);
+    for (int k = 0; k < kBaseSize; ++k) h[k] = 0.0;
+    if (energy_ledger_) {
+      double* const l = &scdata.contact_history[ledger_offset_];
+      for (int k = 0; k < kLedgerSize; ++k) l[k] = 0.0;
+    }
+  }
+
+ private:
+  static demv::Vec3 vec(const double* p) { return demv::Vec3(p[0], p[1], p[2]); }
+  static void put(double* p, const demv::Vec3& v) {
+    p[0] = v.x();
+    p[1] = v.y();
+    p[2] = v.z();
+  }
+
+  /// The contact's frame and arms at an evaluation with overlap `delta` and normal n.
+  static demv::ContactFrame frame_of(const demv::Vec3& n, double delta, double ri, double rj, bool wall) {
+    demv::ContactFrame f;
+    f.n = n;
+    f.overlap = delta;
+    f.radius_i = ri;
+    f.radius_j = wall ? 0.0 : rj;
+    f.wall = wall;
+    return f;
+  }
+
+  /// Relative velocity at the contact with the atoms' current velocities and the
+  /// geometry of an earlier evaluation (a wall is at rest).
+  demv::ContactVelocity velocity_now(int i, int j, bool wall, const demv::ContactFrame& f) const {
+    double** v = atom->v;
+    double** w = atom->omega;
+    const demv::Vec3 zero = demv::Vec3::Zero();
+    const demv::ContactArms arms = demv::contact_arms(f, demv::ArmConvention::liggghts);
+    return demv::contact_velocity(f, arms, vec(v[i]), wall ? zero : vec(v[j]), vec(w[i]), wall ? zero : vec(w[j]));
+  }
+
+  /// The pending viscous power of the last evaluation at its full step (the
+  /// mean of the half-step powers either side), booked by the trapezoidal rule.
+  void book_pending_viscous(int i, int j, bool wall, double ri, double rj, double* l, double scale) {
+    if (l[kPending] == 0.0) return;
+    const demv::ContactFrame f = frame_of(vec(l + kN), l[kDeltaPrev], ri, rj, wall);
+    const demv::ContactVelocity cv = velocity_now(i, j, wall, f);
+    const double pb_n = -l[kFdn] * cv.vn;
+    const double pb_t = -vec(l + kFv).dot(cv.vt);
+    const double pf_n = 0.5 * (l[kPaN] + pb_n);
+    const double pf_t = 0.5 * (l[kPaT] + pb_t);
+    const double half_dt = 0.5 * update->dt;
+    auto& atoms = demv::liggghts::ledger_atoms();
+    atoms.add(demv::liggghts::kDissNormal, i, j, wall, scale * half_dt * (l[kPfN] + pf_n));
+    atoms.add(demv::liggghts::kDissTangential, i, j, wall, scale * half_dt * (l[kPfT] + pf_t));
+    l[kPfN] = pf_n;
+    l[kPfT] = pf_t;
+    l[kPending] = 0.0;
+  }
+
+  void book_separation(SurfacesCloseData& scdata, double* h) {
+    double* const l = &scdata.contact_history[ledger_offset_];
+    if (l[kPending] == 0.0) return;
+    const int i = scdata.i;
+    const int j = scdata.j;
+    const bool wall = scdata.is_wall;
+    const double scale = wall ? scdata.area_ratio : 1.0;
+    const double rj = wall ? 0.0 : atom->radius[j];
+    const demv::ContactFrame f = frame_of(vec(l + kN), l[kDeltaPrev], atom->radius[i], rj, wall);
+    const demv::Vec3 du = update->dt * velocity_now(i, j, wall, f).vt;
+    book_pending_viscous(i, j, wall, atom->radius[i], rj, l, scale);
+    auto& atoms = demv::liggghts::ledger_atoms();
+    // the last full-step power counts half a step more (contact_book.h end_broken)
+    const double half_dt = 0.5 * update->dt;
+    atoms.add(demv::liggghts::kDissNormal, i, j, wall, scale * half_dt * l[kPfN]);
+    atoms.add(demv::liggghts::kDissTangential, i, j, wall, scale * half_dt * l[kPfT]);
+    const demv::Vec3 f_prev = vec(h + kFe);
+    atoms.add(demv::liggghts::kLostAtSeparation, i, j, wall,
+              scale * (demv::spring_energy(f_prev, l[kKtPrev]) - 0.5 * f_prev.dot(du)));
+  }
+
+  template <bool Ledger>
+  void evaluate(const SurfacesIntersectData& sidata, ForceData& i_forces, ForceData& j_forces) {
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
+    double* const h = &sidata.contact_history[offset_];
+    const bool update_history = sidata.computeflag && sidata.shearupdate;
+    const double step = static_cast<double>(update->ntimestep);
+    if (h[kLastStep] < step - 1.0) {  // not in contact at the previous step: a new contact
+      for (int k = 0; k < kBaseSize; ++k) h[k] = 0.0;
+      if constexpr (Ledger) {
+        double* const l = &sidata.contact_history[ledger_offset_];
+        for (int k = 0; k < kLedgerSize; ++k) l[k] = 0.0;
+      }
+    }
+    h[kLastStep] = step;
+
+    const demv::Vec3 n(sidata.en[0], sidata.en[1], sidata.en[2]);
+    const demv::Vec3 vt(sidata.vtr1, sidata.vtr2, sidata.vtr3);
+    demv::TangentialInput in;
+    in.n = n;
+    in.vt = vt;
+    in.dt = update->dt;
+    in.kt = sidata.kt;
+    in.gamma_t = sidata.gammat;
+    in.fn = sidata.Fn;
+    in.mu = coeffFrict_[sidata.itype][sidata.jtype];
+    in.update_history = update_history;
+    const double f_prev2 = Ledger ? vec(h + kFe).squaredNorm() : 0.0;  // the spring carried from the last step
+    const demv::TangentialOutput out = kernel_.evaluate(std::span<double, 3>(h + kFe, 3), in);
+
+    const demv::Vec3 tor = n.cross(out.force);
+    const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
+    for (int k = 0; k < 3; ++k) {
+      i_forces.delta_F[k] += scale * out.force[k];
+      i_forces.delta_torque[k] -= scale * sidata.cri * tor[k];
+    }
+    if (!sidata.is_wall) {
+      for (int k = 0; k < 3; ++k) {
+        j_forces.delta_F[k] -= out.force[k];
+        j_forces.delta_torque[k] -= sidata.crj * tor[k];
+      }
+    }
+    if constexpr (Ledger) book(sidata, f_prev2, out, vt, update_history, scale);
+  }
+
+  void book(const SurfacesIntersectData& sidata, double f_prev2, const demv::TangentialOutput& out,
+            const demv::Vec3& vt, bool update_history, double scale) {
+    using namespace demv::liggghts;
+    double* const l = &sidata.contact_history[ledger_offset_];
+    const int i = sidata.i;
+    const int j = sidata.j;
+    const bool wall = sidata.is_wall;
+    const double kt = sidata.kt;
+    const double delta = sidata.deltan;
+    LedgerAtoms& atoms = ledger_atoms();
+    atoms.begin_step();
+    const double r_eff = wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+    const double a = std::sqrt(r_eff * delta);
+    const double u_normal = normal_law_ == DemvNormalLaw::linear
+                                ? demv::HookeElastic{sidata.kn}.evaluate(delta, r_eff).potential
+                                : demv::HertzElastic{a > 0.0 ? 0.75 * sidata.kn / a : 0.0}.evaluate(delta, r_eff).potential;
+    atoms.add(kPeNormal, i, j, wall, scale * u_normal);
+    atoms.add(kPeTangential, i, j, wall, scale * demv::spring_energy(out.f_elastic, kt));
+
+    const double rj = wall ? 0.0 : sidata.radj;
+    if (update_history) {
+      atoms.add(kCoupling, i, j, wall, scale * demv::coupling_increment(f_prev2, l[kKtPrev], kt));
+      atoms.add(kDissFriction, i, j, wall, scale * demv::friction_increment(out.f_start, out.f_elastic, vt, update->dt, kt));
+      book_pending_viscous(i, j, wall, sidata.radi, rj, l, scale);
+    } else if (l[kPending] != 0.0) {
+      // set-up of a later run: the velocities are the full-step ones
+      const demv::ContactFrame f = frame_of(vec(l + kN), l[kDeltaPrev], sidata.radi, rj, wall);
+      const demv::ContactVelocity cv = velocity_now(i, j, wall, f);
+      const double pf_n = -l[kFdn] * cv.vn;
+      const double pf_t = -vec(l + kFv).dot(cv.vt);
+      atoms.add(kDissNormal, i, j, wall, scale * 0.5 * update->dt * (l[kPfN] + pf_n));
+      atoms.add(kDissTangential, i, j, wall, scale * 0.5 * update->dt * (l[kPfT] + pf_t));
+      l[kPfN] = pf_n;
+      l[kPfT] = pf_t;
+      l[kPending] = 0.0;
+    }
+    // this evaluation's viscous forces and their power with its (half-step) velocities
+    const double f_damping = sidata.Fn - sidata.kn * delta;
+    const double pa_n = -f_damping * sidata.vn;
+    const double pa_t = -out.f_viscous.dot(vt);
+    if (update_history) {
+      l[kPaN] = pa_n;
+      l[kPaT] = pa_t;
+      l[kPending] = 1.0;
+    } else {
+      // set-up: the velocities are full-step ones, this is the full-step power
+      l[kPfN] = pa_n;
+      l[kPfT] = pa_t;
+      l[kPending] = 0.0;
+    }
+    l[kKtPrev] = kt;
+    l[kDeltaPrev] = delta;
+    put(l + kN, demv::Vec3(sidata.en[0], sidata.en[1], sidata.en[2]));
+    l[kFdn] = f_damping;
+    put(l + kFv, out.f_viscous);
+  }
+
+  class ContactModelBase* cmb_;
+  DemvNormalLaw normal_law_;
+  demv::ProposedTangential kernel_;
+  double** coeffFrict_ = nullptr;
+  int offset_ = -1;
+  int ledger_offset_ = -1;
+  bool coulomb_check_total_ = false;
+  bool energy_ledger_ = false;
+};
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
