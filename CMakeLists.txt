@@ -56,15 +56,6 @@ target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
 enable_testing()
 add_subdirectory(model/tests)
 
-# `tangential proposed` inside the installed LIGGGHTS (model/liggghts), when
-# its development files (Debian libliggghts-dev) are there.
-find_path(LIGGGHTS_INCLUDE_DIR contact_models.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
-find_library(LIGGGHTS_LIBRARY NAMES liggghts)
-if(LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
-  add_subdirectory(model/liggghts)
-else()
-  message(STATUS "LIGGGHTS headers or library not found (libliggghts-dev): libdemv_liggghts is not built")
-endif()
 
 # Kernel micro-benchmark (build/bin/bench_kernel), when Google Benchmark is installed.
 find_package(benchmark QUIET)
@@ -123,4 +114,14 @@ if(DEMV_CASE_TESTS)
     set_tests_properties(${name} PROPERTIES LABELS ${label}
       ENVIRONMENT "DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
   endforeach()
+endif()
+
+# `tangential proposed` inside the installed LIGGGHTS (model/liggghts), when
+# its development files (Debian libliggghts-dev) are there.
+find_path(LIGGGHTS_INCLUDE_DIR contact_models.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+find_library(LIGGGHTS_LIBRARY NAMES liggghts)
+if(LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
+  add_subdirectory(model/liggghts)
+else()
+  message(STATUS "LIGGGHTS headers or library not found (libliggghts-dev): libdemv_liggghts is not built")
 endif()

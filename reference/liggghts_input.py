@@ -70,4 +70,21 @@ def script(case, mapping) -> str:
                    + " ".join(f"c_cpl[{k}]" for k in range(1, len(PAIR_COLUMNS)))
                    + f" c_cpl[{3 + HISTORY_SIZE[mapping.tangential] + 1}]",
                    'dump_modify dl format "%.0f %.0f %.0f' + " %.16e" * (len(PAIR_COLUMNS) - 3) + '"'],
-        thermo=[command("thermo_style", "custom step atoms ke", pad=False)]))
+        thermo=thermo_lines(mapping)))
+
+
+#: the per-atom ledger vectors of `tangential proposed` (model/liggghts/ledger_atoms.h), in energy.csv's order
+LEDGER_FIXES = ["pe_normal", "pe_tangential", "coupling", "diss_normal", "diss_tangential", "diss_friction",
+                "lost_at_separation"]
+
+
+def thermo_lines(mapping):
+    """thermo: the kinetic energy; with `tangential proposed`, also the sums of the plugin's own ledger
+    (its per-atom vectors, compute reduce sum) with 17 digits, for comparing with the replay's energy.csv."""
+    if mapping.tangential != "proposed":
+        return [command("thermo_style", "custom step atoms ke", pad=False)]
+    terms = " ".join(f"f_demv_{t}" for t in LEDGER_FIXES)
+    cols = " ".join(f"c_demvledger[{k}]" for k in range(1, len(LEDGER_FIXES) + 1))
+    return [command("compute", f"demvledger all reduce sum {terms}", pad=False),
+            command("thermo_style", f"custom step atoms ke {cols}", pad=False),
+            command("thermo_modify", "format float %.17e norm no", pad=False)]

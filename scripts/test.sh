@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-GATING_LABELS="unit reference verification"
+GATING_LABELS="unit reference verification liggghts-plugin"
 cd build
 ctest --output-on-failure -j"$(nproc)" -L "^(${GATING_LABELS// /|})\$"

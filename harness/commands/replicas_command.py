@@ -35,15 +35,18 @@ def register(sub):
     p.add_argument("cases", nargs="*", type=Path, help="case files (default: every case that declares oracles.cross_code)")
     p.add_argument("--pair", action="append", default=[], metavar="CODE:MODEL",
                    help="only these pairs (default: the case's oracles.cross_code.replicas)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
+                   help="case overrides for both runs (as demv run --set), e.g. contact.coulomb_check=total")
     p.add_argument("--check", action="store_true", help="exit 1 when a pair misses its tolerance")
     p.add_argument("--out", type=Path, help="keep the runs and write replicas.json here")
     p.set_defaults(func=run)
 
 
-def agreement(case, replica, out_dir, tolerance):
+def agreement(case, replica, out_dir, tolerance, overrides=()):
     """The row of the table: the native replica against the code, and the failed verdicts."""
-    native = execute(case, RunSpec("native", replica.model), [], out_dir / f"native__{replica.model}")
-    ref = execute(case, RunSpec(replica.code, replica.model), [], out_dir / f"{replica.code}__{replica.model}")
+    native = execute(case, RunSpec("native", replica.model), list(overrides), out_dir / f"native__{replica.model}")
+    ref = execute(case, RunSpec(replica.code, replica.model), list(overrides),
+                  out_dir / f"{replica.code}__{replica.model}")
     d = diff_runs(load_run(native, label=f"native:{replica.model}"), load_run(ref, label=replica.label))
     row = {"steps": d["steps"], "x": d["max_rel_x"], "v": d["max_rel_v"], "w": d["max_rel_w"],
            "max_rel_err_energy": d.get("max_rel_energy"), "energy_step": d.get("energy_step"),
@@ -82,7 +85,7 @@ def run(args):
             pairs = [Replica(*p.split(":", 1)) for p in args.pair] if args.pair else oracles.replicas
             for rep in pairs:
                 try:
-                    r, failed = agreement(case, rep, base / case.stem, oracles.replica_tolerance)
+                    r, failed = agreement(case, rep, base / case.stem, oracles.replica_tolerance, args.overrides)
                 except HarnessError as e:
                     failures.append(f"{case.name} {rep.label}: {e}")
                     rows.append((case.stem, rep.label, None, oracles.replica_tolerance, False))

@@ -40,3 +40,32 @@ target_include_directories(liggghts-demv PRIVATE ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(liggghts-demv PRIVATE demv_liggghts ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
 target_compile_options(liggghts-demv PRIVATE -w)
 set_target_properties(liggghts-demv PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+
+# ---- tests (label liggghts-plugin) ----------------------------------------------
+# The plugin inside LIGGGHTS against native `proposed`, to the cases' cross-code
+# tolerance (1e-9) at every step, energy columns included, with both Coulomb
+# checks: harness replicas --pair liggghts:proposed (harness/analysis/diff.py).
+set(DEMV_PLUGIN_CASES oblique_binary_45 oblique_wall_30 tangential_reversal_elastic tangential_reversal_total three_particle)
+foreach(case ${DEMV_PLUGIN_CASES})
+  foreach(check elastic total)
+    add_test(NAME liggghts-plugin.replicas.${case}.${check}
+      COMMAND ${CMAKE_BINARY_DIR}/bin/harness replicas ${PROJECT_SOURCE_DIR}/cases/${case}.yaml
+              --pair liggghts:proposed --set contact.coulomb_check=${check} --check)
+    set_tests_properties(liggghts-plugin.replicas.${case}.${check} PROPERTIES LABELS liggghts-plugin
+      ENVIRONMENT "DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
+  endforeach()
+endforeach()
+# A settle of 1000 spheres on a wall on 1 and 2 MPI ranks (model/liggghts/tests/settle_ranks.py).
+add_test(NAME liggghts-plugin.settle_1_and_2_ranks
+  COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 10000
+          --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so)
+# The driver runs the example too (200 steps, 2 ranks), without a preload.
+add_test(NAME liggghts-plugin.driver
+  COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 200
+          --binary ${CMAKE_BINARY_DIR}/bin/liggghts-demv --plugin "")
+# Unsupported combinations are refused with an error naming them, loading works
+# in the stock binary, the settings parse.
+add_test(NAME liggghts-plugin.syntax
+  COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/syntax.py --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so)
+set_tests_properties(liggghts-plugin.settle_1_and_2_ranks liggghts-plugin.driver liggghts-plugin.syntax
+  PROPERTIES LABELS liggghts-plugin)

@@ -8,10 +8,10 @@
 //      hertz/stiffness with `tangential proposed` (surface default, cohesion
 //      off, rolling_friction off) to the pair and wall factories, under the
 //      hash LIGGGHTS computes for them (GranStyle::HASHCODE);
-//   3. wraps the factories' "gran" variant selector so that `tangential
-//      proposed` with any other model is refused with an error naming it,
-//      instead of reaching LIGGGHTS' generic contact model (which does not
-//      know the id).
+//   3. adds, for every other combination of `tangential proposed` with the
+//      installed surface, normal, cohesion and rolling models, a creator that
+//      stops with a LIGGGHTS error naming what is not supported (without it,
+//      LIGGGHTS' generic contact model would say "Unknown tangential model").
 // Include order: fix_insert_stream.h before pair_gran_base.h (LIGGGHTS' own).
 #include <mpi.h>
 
@@ -35,29 +35,42 @@ using namespace LIGGGHTS::ContactModels;
 
 namespace {
 
-using Selector = int64_t (*)(int&, char**&, Custom_contact_models);
-using SelectorTable = std::map<std::string, Selector>;
+/// The installed models of one kind, id -> name (from LIGGGHTS' style headers).
+using NameTable = std::map<int, std::string>;
 
-// Access to the factories' private selector table through an explicit
-// instantiation (where access is not checked): the one entry "gran" is
-// replaced by a wrapper around LIGGGHTS' own selector.
-template <class Tag, typename Tag::type Member>
-struct Expose {
-  friend typename Tag::type member_of(Tag) { return Member; }
-};
-struct PairSelectors {
-  using type = SelectorTable Utils::AbstractFactory<PairStyles::IGranularPairStyle>::*;
-  friend type member_of(PairSelectors);
-};
-struct WallSelectors {
-  using type = SelectorTable Utils::AbstractFactory<Walls::IGranularWall>::*;
-  friend type member_of(WallSelectors);
-};
-template struct Expose<PairSelectors, &Utils::AbstractFactory<PairStyles::IGranularPairStyle>::variantSelectorTable>;
-template struct Expose<WallSelectors, &Utils::AbstractFactory<Walls::IGranularWall>::variantSelectorTable>;
+NameTable table_of(const char* kind) {
+  NameTable t;
+  const std::string k = kind;
+  if (k == "surface") {
+#define SURFACE_MODEL(identifier, str, constant) t[constant] = #str;
+#include "style_surface_model.h"
+#undef SURFACE_MODEL
+  } else if (k == "model") {
+    t[NORMAL_OFF] = "off";
+#define NORMAL_MODEL(identifier, str, constant) t[constant] = #str;
+#include "style_normal_model.h"
+#undef NORMAL_MODEL
+  } else if (k == "cohesion") {
+    t[COHESION_OFF] = "off";
+#define COHESION_MODEL(identifier, str, constant) t[constant] = #str;
+#include "style_cohesion_model.h"
+#undef COHESION_MODEL
+  } else if (k == "rolling_friction") {
+    t[ROLLING_OFF] = "off";
+#define ROLLING_MODEL(identifier, str, constant) t[constant] = #str;
+#include "style_rolling_model.h"
+#undef ROLLING_MODEL
+  }
+  return t;
+}
 
-constexpr int kRefusedNormal = 63;  // no LIGGGHTS normal model has this id
 constexpr int kSupportedNormal[] = {HOOKE, HOOKE_STIFFNESS, HERTZ, HERTZ_STIFFNESS};
+
+bool supported_normal(int n) {
+  for (int s : kSupportedNormal)
+    if (s == n) return true;
+  return false;
+}
 
 int64_t hash_of(int normal, int tangential, int cohesion, int rolling, int surface) {
   return static_cast<int64_t>(normal) | (static_cast<int64_t>(tangential) << 6) |
@@ -65,44 +78,25 @@ int64_t hash_of(int normal, int tangential, int cohesion, int rolling, int surfa
          (static_cast<int64_t>(surface) << 24);
 }
 
-std::string& refusal_message() {
-  static std::string message;
-  return message;
-}
-
-Selector& liggghts_selector() {
-  static Selector s = nullptr;
-  return s;
-}
-
-/// LIGGGHTS' selector, then the check of what `tangential proposed` is combined with.
-int64_t select_with_proposed(int& narg, char**& args, Custom_contact_models ccm) {
-  std::vector<std::pair<std::string, std::string>> keywords;
-  for (int k = 0; k + 1 < narg; ++k) {
-    const std::string key = args[k];
-    if (key == "model" || key == "tangential" || key == "cohesion" || key == "rolling_friction" || key == "surface")
-      keywords.emplace_back(key, args[k + 1]);
-  }
-  const int64_t hash = liggghts_selector()(narg, args, ccm);
+/// The error for a combination of `tangential proposed` that is not offered.
+std::string refusal(int64_t hash) {
   const int normal = static_cast<int>(hash & 63);
-  const int tangential = static_cast<int>((hash >> 6) & 63);
   const int cohesion = static_cast<int>((hash >> 12) & 63);
   const int rolling = static_cast<int>((hash >> 18) & 63);
   const int surface = static_cast<int>((hash >> 24) & 63);
-  if (tangential != TANGENTIAL_PROPOSED) return hash;
-  bool normal_ok = false;
-  for (int n : kSupportedNormal) normal_ok = normal_ok || n == normal;
-  std::ostringstream why;
-  for (const auto& [key, value] : keywords) {
-    if ((key == "model" && !normal_ok) || (key == "cohesion" && cohesion != COHESION_OFF) ||
-        (key == "rolling_friction" && rolling != ROLLING_OFF) || (key == "surface" && surface != SURFACE_DEFAULT))
-      why << " '" << key << " " << value << "'";
-  }
-  if (normal_ok && cohesion == COHESION_OFF && rolling == ROLLING_OFF && surface == SURFACE_DEFAULT) return hash;
-  refusal_message() = "tangential proposed (libdemv_liggghts) is not offered with" + why.str() +
-                      ": it supports model hooke, hooke/stiffness, hertz or hertz/stiffness with surface default, "
-                      "cohesion off and rolling_friction off";
-  return hash_of(kRefusedNormal, TANGENTIAL_PROPOSED, 0, 0, 0);
+  std::string why;
+  const auto name = [](const char* kind, int id) {
+    const NameTable t = table_of(kind);
+    const auto it = t.find(id);
+    return std::string(kind) + " " + (it == t.end() ? std::to_string(id) : it->second);
+  };
+  if (!supported_normal(normal)) why += " '" + name("model", normal) + "'";
+  if (cohesion != COHESION_OFF) why += " '" + name("cohesion", cohesion) + "'";
+  if (rolling != ROLLING_OFF) why += " '" + name("rolling_friction", rolling) + "'";
+  if (surface != SURFACE_DEFAULT) why += " '" + name("surface", surface) + "'";
+  return "tangential proposed (libdemv_liggghts) is not offered with" + why +
+         ": it supports model hooke, hooke/stiffness, hertz or hertz/stiffness with surface default, "
+         "cohesion off and rolling_friction off";
 }
 
 template <int Normal>
@@ -126,12 +120,12 @@ Walls::IGranularWall* create_wall(LAMMPS* lmp, FixWallGran* parent, int64_t hash
   return new Walls::Granular<ProposedModel<Normal>>(lmp, parent, hash);
 }
 
-PairStyles::IGranularPairStyle* refuse_pair(LAMMPS* lmp, PairGran*, int64_t) {
-  lmp->error->all(FLERR, refusal_message().c_str());
+PairStyles::IGranularPairStyle* refuse_pair(LAMMPS* lmp, PairGran*, int64_t hash) {
+  lmp->error->all(FLERR, refusal(hash).c_str());
   return nullptr;
 }
-Walls::IGranularWall* refuse_wall(LAMMPS* lmp, FixWallGran*, int64_t) {
-  lmp->error->all(FLERR, refusal_message().c_str());
+Walls::IGranularWall* refuse_wall(LAMMPS* lmp, FixWallGran*, int64_t hash) {
+  lmp->error->all(FLERR, refusal(hash).c_str());
   return nullptr;
 }
 
@@ -149,14 +143,18 @@ struct RegisterProposed {
     add_styles<HOOKE_STIFFNESS>();
     add_styles<HERTZ>();
     add_styles<HERTZ_STIFFNESS>();
-    const int refused = static_cast<int>(hash_of(kRefusedNormal, TANGENTIAL_PROPOSED, 0, 0, 0));
-    PairStyles::Factory::instance().addStyle("gran", refused, &refuse_pair);
-    Walls::Factory::instance().addStyle("gran", refused, &refuse_wall);
-    SelectorTable& pair_table = PairStyles::Factory::instance().*member_of(PairSelectors{});
-    SelectorTable& wall_table = Walls::Factory::instance().*member_of(WallSelectors{});
-    liggghts_selector() = pair_table.count("gran") ? pair_table["gran"] : &ContactModels::Factory::select;
-    pair_table["gran"] = &select_with_proposed;
-    wall_table["gran"] = &select_with_proposed;
+    // every other combination with the installed models: refused by name
+    for (const auto& [surface, sname] : table_of("surface"))
+      for (const auto& [normal, nname] : table_of("model"))
+        for (const auto& [cohesion, cname] : table_of("cohesion"))
+          for (const auto& [rolling, rname] : table_of("rolling_friction")) {
+            if (supported_normal(normal) && surface == SURFACE_DEFAULT && cohesion == COHESION_OFF &&
+                rolling == ROLLING_OFF)
+              continue;
+            const int hash = static_cast<int>(hash_of(normal, TANGENTIAL_PROPOSED, cohesion, rolling, surface));
+            PairStyles::Factory::instance().addStyle("gran", hash, &refuse_pair);
+            Walls::Factory::instance().addStyle("gran", hash, &refuse_wall);
+          }
   }
 };
 
