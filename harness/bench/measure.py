@@ -4,7 +4,8 @@ native    `demv run CASE --out DIR --set contact.tangential=M --set output.energ
           --set time.steps=S --set output.every=S [--set output.final=true] [--threads N]`;
           the numbers from summary.json "performance" (loop time, contacts, coordination, energy),
           the final positions from DIR/final.csv (id,x,y,z).
-liggghts  LIGGGHTS 3.8.0 `tangential history`, lammps: LAMMPS `pair granular` Hertz-Mindlin (the inputs
+liggghts  LIGGGHTS 3.8.0 `tangential history`, or `tangential proposed` (the plugin of model/liggghts,
+          preloaded; `energy_ledger` off or on), lammps: LAMMPS `pair granular` Hertz-Mindlin (the inputs
           of reference/bench_inputs.py), `mpirun -np N` for N > 1 ranks. The loop time is the code's
           own "Loop time of X on N procs for S steps" (no start-up, no reading of the data file); the
           contacts are sampled by the thermo output every K steps (the mean over the samples of steps
@@ -343,10 +344,13 @@ def reference_command(code: str, ranks: int) -> List[str]:
     return cmd
 
 
-def write_reference_inputs(code: str, case, steps: int, run_dir: Path) -> int:
+def write_reference_inputs(code: str, case, steps: int, run_dir: Path, ledger: bool = False) -> int:
     """Writes the data file and the input script into run_dir; returns the thermo interval."""
     every = bench_inputs.thermo_every_for(steps)
-    data, script = (bench_inputs.liggghts if code == "liggghts" else bench_inputs.lammps)(case, steps, every)
+    if code == "liggghts":
+        data, script = bench_inputs.liggghts(case, steps, every, ledger=ledger)
+    else:
+        data, script = bench_inputs.lammps(case, steps, every)
     (run_dir / bench_inputs.DATA_FILE).write_text(data)
     (run_dir / bench_inputs.INPUT_FILE).write_text(script)
     return every
@@ -356,12 +360,15 @@ def run_reference(case, config: Config, steps: int, run_dir: Path, timeout: floa
     """`case`: the scene resolved with the code's tangential model (resolved_case.resolve)."""
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
+    env = dict(MPI_ENV)
     try:
         cmd = reference_command(config.code, config.threads)
-        every = write_reference_inputs(config.code, case, steps, run_dir)
+        if config.code == "liggghts" and config.model == "proposed":
+            env["LD_PRELOAD"] = str(code_runner.plugin_path())  # `tangential proposed`: model/liggghts
+        every = write_reference_inputs(config.code, case, steps, run_dir, ledger=config.ledger)
     except HarnessError as e:
         return RunFailure(config, str(e))
-    pr = run_process(cmd, run_dir, timeout, env=MPI_ENV)
+    pr = run_process(cmd, run_dir, timeout, env=env)
     (run_dir / bench_inputs.DATA_FILE).unlink(missing_ok=True)  # large; the input says how to remake it
     log = run_dir / bench_inputs.LOG_FILE
     screen = run_dir / bench_inputs.SCREEN_FILE

@@ -152,7 +152,8 @@ def displacement_differences(out: Path, rows: List[dict]) -> Dict[tuple, float]:
     result = {}
     cache = {}
     for scene in sorted({r["scene"] for r in rows}):
-        ref = [r for r in rows if r["scene"] == scene and r["code"] == "liggghts" and int(r["threads"]) == 1]
+        ref = [r for r in rows if r["scene"] == scene and r["code"] == "liggghts" and
+               r["model"] == "liggghts_history" and int(r["threads"]) == 1]
         if not ref:
             continue
         ref_file = final_file(out, ref[0])
@@ -229,7 +230,7 @@ def run_table(out: Path, rows: List[dict]) -> List[str]:
         if r["scene"] not in radii:
             g = _scene_geometry(out, r["scene"])
             radii[r["scene"]] = g[2] if g else math.nan
-        ref = _find(rows, scene=r["scene"], code="liggghts", threads=1)
+        ref = _find(rows, scene=r["scene"], code="liggghts", model="liggghts_history", threads=1)
         d = dx.get(_key(r))
         if ref is r:
             check = "reference"
@@ -256,8 +257,8 @@ def ratio_tables(rows: List[dict], scene_order: List[str]) -> List[str]:
            "|---|---|---|---|---|---|---|"]
     for s in scenes:
         for t in threads:
-            lig = _find(rows, scene=s, code="liggghts", threads=t)
-            lig1 = _find(rows, scene=s, code="liggghts", threads=1)
+            lig = _find(rows, scene=s, code="liggghts", model="liggghts_history", threads=t)
+            lig1 = _find(rows, scene=s, code="liggghts", model="liggghts_history", threads=1)
             prop_off = _find(rows, scene=s, code="native", model="proposed", ledger="off", threads=t)
             prop_on = _find(rows, scene=s, code="native", model="proposed", ledger="on", threads=t)
             hist = _find(rows, scene=s, code="native", model="liggghts_history", ledger="off", threads=t)
@@ -269,6 +270,19 @@ def ratio_tables(rows: List[dict], scene_order: List[str]) -> List[str]:
                 vs_lig += f" (vs 1 rank: {_ratio(prop_off, lig1)})" if vs_lig else f"vs 1 rank: {_ratio(prop_off, lig1)}"
             out.append(f"| {s} | {t} | {vs_lig} | {_ratio(hist, lig)} | {_ratio(lmp, lig)} | "
                        f"{_ratio(prop_on, prop_off)} | {_ratio(prop_off, hist)} |")
+    plugin = [(s, t) for s in scenes for t in threads
+              if _find(rows, scene=s, code="liggghts", model="proposed", threads=t) is not None]
+    if plugin:
+        out += ["", "The plugin (`tangential proposed` in LIGGGHTS, model/liggghts) against stock `tangential "
+                "history` on the same number of ranks, same run: wall(plugin) / wall(history); cost = the "
+                "ratio - 1.", "",
+                "| scene | ranks | proposed, ledger off / history | proposed, ledger on / history | "
+                "ledger on / off |", "|---|---|---|---|---|"]
+        for s, t in plugin:
+            hist = _find(rows, scene=s, code="liggghts", model="liggghts_history", threads=t)
+            off = _find(rows, scene=s, code="liggghts", model="proposed", ledger="off", threads=t)
+            on = _find(rows, scene=s, code="liggghts", model="proposed", ledger="on", threads=t)
+            out.append(f"| {s} | {t} | {_ratio(off, hist)} | {_ratio(on, hist)} | {_ratio(on, off)} |")
     if len(threads) > 1:
         out += ["", "Speed-up of 2 threads (native) / 2 ranks (reference codes) over 1: wall(1) / wall(2).", "",
                 "| scene | code | model | ledger | " + " | ".join(f"{t} / 1" for t in threads[1:]) + " |",

@@ -8,7 +8,8 @@ Scenes (cases/bench, README.md there): settled_bed_1k, settled_bed_10k, settled_
 settled_bed_100k, collapse_10k (default: all). Per scene and thread count:
   native    liggghts_history with the energy ledger compiled out, proposed with the ledger out and in
             (`demv run --set output.energy=false|true --threads N`);
-  liggghts  LIGGGHTS 3.8.0 `tangential history` on N MPI ranks;
+  liggghts  LIGGGHTS 3.8.0 `tangential history` on N MPI ranks, and `tangential proposed` (the plugin of
+            model/liggghts, preloaded) with its energy_ledger off and on;
   lammps    LAMMPS `pair granular` hertz/material + tsuji + mindlin (the verification mapping, matched to
             LIGGGHTS' damping; native name lammps_mindlin) on N MPI ranks.
 Each run is repeated K times (default 3) and the fastest kept. wall_seconds is the loop time alone
@@ -70,7 +71,8 @@ def _items(text, valid, what):
 
 def configs_for(scene: str, codes, threads):
     """The runs of a scene, in order: per thread count native liggghts_history (ledger off), proposed
-    (off, on), then LIGGGHTS, then LAMMPS."""
+    (off, on), then LIGGGHTS (`tangential history`, then `tangential proposed` with the plugin, its
+    energy_ledger off and on), then LAMMPS."""
     out = []
     for t in threads:
         if "native" in codes:
@@ -79,6 +81,9 @@ def configs_for(scene: str, codes, threads):
         for code in ("liggghts", "lammps"):
             if code in codes:
                 out.append(Config(scene, code, measure.REFERENCE_MODEL[code], False, t))
+            if code == "liggghts" and code in codes:
+                # `tangential proposed` in LIGGGHTS (the plugin, model/liggghts), its ledger off and on
+                out += [Config(scene, "liggghts", "proposed", False, t), Config(scene, "liggghts", "proposed", True, t)]
     return out
 
 
