@@ -5,6 +5,7 @@ import unittest
 
 from harness.core import paths
 from harness.core.resolved_case import resolve
+from reference import liggghts_input
 from reference import parameter_mapping as pm
 
 GLASS_E, GLASS_NU = 7.0e10, 0.25
@@ -97,9 +98,22 @@ class CaseMappings(unittest.TestCase):
         self.assertAlmostEqual(m.per_type_pair["kt"][0][0], 1.0e5 * 2.0 / 7.0, places=8)
 
     def test_liggghts_refuses_other_models(self):
-        case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=proposed"])
+        case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=incremental_rescale"])
         with self.assertRaisesRegex(Exception, "liggghts_history"):
             pm.liggghts_mapping(case)
+
+    def test_liggghts_proposed_is_the_plugin(self):
+        """`tangential proposed` (model/liggghts) with the case's Coulomb check and the ledger on."""
+        for check, flag in (("elastic", "off"), ("total", "on")):
+            case = resolve(paths.CASES / "oblique_binary_45.yaml",
+                           ["contact.tangential=proposed", f"contact.coulomb_check={check}"])
+            m = pm.liggghts_mapping(case)
+            self.assertEqual(m.tangential, "proposed")
+            self.assertIn(("coulomb_check_total", flag), m.settings)
+            self.assertIn(("energy_ledger", "on"), m.settings)
+            script = liggghts_input.script(case, m)
+            self.assertIn("tangential proposed", script)
+            self.assertIn(f"coulomb_check_total {flag} energy_ledger on", script)
 
 
 if __name__ == "__main__":
