@@ -55,6 +55,14 @@ foreach(case ${DEMV_PLUGIN_CASES})
       ENVIRONMENT "DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
   endforeach()
 endforeach()
+# The plugin's own ledger (its per-atom demv_* vectors) against the native book
+# of the same run (model/liggghts/tests/ledger_vs_replay.py).
+foreach(case ${DEMV_PLUGIN_CASES})
+  add_test(NAME liggghts-plugin.ledger.${case}
+    COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/ledger_vs_replay.py ${PROJECT_SOURCE_DIR}/cases/${case}.yaml)
+  set_tests_properties(liggghts-plugin.ledger.${case} PROPERTIES LABELS liggghts-plugin
+    ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+endforeach()
 # A settle of 1000 spheres on a wall on 1 and 2 MPI ranks (model/liggghts/tests/settle_ranks.py).
 add_test(NAME liggghts-plugin.settle_1_and_2_ranks
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 10000

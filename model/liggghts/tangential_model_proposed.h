@@ -25,7 +25,9 @@
 //   when it is on, and its code is a second instantiation of the evaluation
 //   (`evaluate<true>`), so with the ledger off the inner loop has none of it.
 // A contact not evaluated at the previous step starts from an empty spring,
-// as a native contact does (a separation that LIGGGHTS did not report).
+// as a native contact does (a separation that LIGGGHTS did not report). An
+// evaluation with computeflag 0 (compute pair/gran/local re-evaluating the
+// contacts for output) changes no history and books nothing.
 #pragma once
 
 #include <cmath>
@@ -113,7 +115,8 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
   void endPass(SurfacesIntersectData&, ForceData&, ForceData&) override {}
 
   void surfacesIntersect(const SurfacesIntersectData& sidata, ForceData& i_forces, ForceData& j_forces) override {
-    if (energy_ledger_) {
+    // computeflag 0: a re-evaluation for output (compute pair/gran/local), not a force pass: no booking
+    if (energy_ledger_ && sidata.computeflag) {
       evaluate<true>(sidata, i_forces, j_forces);
     } else {
       evaluate<false>(sidata, i_forces, j_forces);
@@ -122,7 +125,7 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
 
   void surfacesClose(SurfacesCloseData& scdata, ForceData&, ForceData&) override {
     if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
-    if (!scdata.contact_history) return;
+    if (!scdata.contact_history || !scdata.computeflag) return;  // not a force pass: nothing changes
     double* const h = &scdata.contact_history[offset_];
     if (energy_ledger_ && scdata.computeflag && scdata.shearupdate) book_separation(scdata, h);
     for (int k = 0; k < kBaseSize; ++k) h[k] = 0.0;
