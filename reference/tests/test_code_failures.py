@@ -24,7 +24,7 @@ class CodeFailures(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.out = Path(self.tmp.name) / "out"
-        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN")}
+        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN", "DEMV_LIGGGHTS_PLUGIN")}
 
     def tearDown(self):
         for k, v in self.saved.items():
@@ -41,6 +41,16 @@ class CodeFailures(unittest.TestCase):
         msg = str(ctx.exception)
         self.assertIn("binary missing", msg)
         self.assertIn("/nonexistent/liggghts", msg)
+        self.assertFalse((self.out / "summary.json").exists())
+
+    def test_missing_plugin_says_how_to_build_it(self):
+        os.environ["DEMV_LIGGGHTS_PLUGIN"] = "/nonexistent/libdemv_liggghts.so"
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "liggghts", ["contact.tangential=proposed"], self.out, quiet=True)
+        msg = str(ctx.exception)
+        self.assertIn("/nonexistent/libdemv_liggghts.so", msg)
+        self.assertIn("libliggghts-dev", msg)
+        self.assertIn("scripts/build.sh", msg)
         self.assertFalse((self.out / "summary.json").exists())
 
     def test_crash_reports_status_and_log_tail(self):
