@@ -56,6 +56,7 @@ target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
 enable_testing()
 add_subdirectory(model/tests)
 
+
 # Kernel micro-benchmark (build/bin/bench_kernel), when Google Benchmark is installed.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
@@ -136,3 +137,12 @@ foreach(stem test1_glass test2_aluminium_alloy)
             --codes liggghts,lammps --check --out ${CMAKE_BINARY_DIR}/benchmark-published-reference)
   set_tests_properties(benchmark-published.${stem}.reference PROPERTIES LABELS benchmark-published)
 endforeach()
+# `tangential proposed` inside the installed LIGGGHTS (model/liggghts), when
+# its development files (Debian libliggghts-dev) are there.
+find_path(LIGGGHTS_INCLUDE_DIR contact_models.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+find_library(LIGGGHTS_LIBRARY NAMES liggghts)
+if(LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
+  add_subdirectory(model/liggghts)
+else()
+  message(STATUS "LIGGGHTS headers or library not found (libliggghts-dev): libdemv_liggghts is not built")
+endif()
