@@ -56,6 +56,12 @@ target_compile_options(demv PRIVATE ${DEMV_WARNINGS})
 enable_testing()
 add_subdirectory(model/tests)
 
+# libFuzzer targets (scripts/fuzz.sh; clang only).
+option(DEMV_FUZZ "build the libFuzzer targets of model/fuzz (clang, -fsanitize=fuzzer)" OFF)
+if(DEMV_FUZZ)
+  add_subdirectory(model/fuzz)
+endif()
+
 # Kernel micro-benchmark (build/bin/bench_kernel), when Google Benchmark is installed.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

@@ -1,5 +1,12 @@
 """Running a reference binary on an input script in a directory, serially (no MPI launcher).
 
+A run is stopped at a time limit (TIMEOUT_ENV, default DEFAULT_TIMEOUT seconds;
+the long-running commands set it from their --timeout) and reported with the
+tail of its log; a run killed by a signal names the signal; a binary whose log
+names another version than the one this project's inputs and baselines are
+written for (EXPECTED_VERSIONS) is refused, naming the binary and the version
+found.
+
 With DEMV_REFERENCE_CACHE=DIR (set for the tests by CMakeLists.txt) a run is
 kept in DIR under the hash of the code, the binary (path, size, mtime) and the
 input script, and the same run asked for again (another test of the same case)
@@ -13,6 +20,7 @@ import hashlib
 import json
 import os
 import shutil
+import signal
 import subprocess
 import time
 from dataclasses import dataclass
@@ -27,6 +35,43 @@ BINARIES = {
     "liggghts": ("liggghts", "LIGGGHTS_BIN", "LIGGGHTS 3.8.0"),
     "lammps": ("lmp", "LAMMPS_BIN", "LAMMPS 29Sep2021"),
 }
+
+
+#: the start of the version line each code's log must have: the version the inputs, the parameter
+#: mapping and the baselines (cases/baselines/, stamp.codes) are written for
+EXPECTED_VERSIONS = {
+    "liggghts": "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0",
+    "lammps": "LAMMPS (29 Sep 2021",
+}
+#: environment variable with the time limit of one reference run, seconds (0: none)
+TIMEOUT_ENV = "DEMV_REFERENCE_TIMEOUT"
+DEFAULT_TIMEOUT = 600.0
+
+
+def timeout_seconds() -> float:
+    """The time limit of one reference run: $DEMV_REFERENCE_TIMEOUT, else DEFAULT_TIMEOUT; 0 or less: none."""
+    text = os.environ.get(TIMEOUT_ENV)
+    if not text:
+        return DEFAULT_TIMEOUT
+    try:
+        return float(text)
+    except ValueError:
+        raise HarnessError(f"{TIMEOUT_ENV}={text!r} is not a number of seconds") from None
+
+
+def set_timeout(seconds) -> None:
+    """Sets the time limit of every reference run of this process and of the processes it starts."""
+    os.environ[TIMEOUT_ENV] = repr(float(seconds))
+
+
+def version_problem(code: str, binary: str, version: str):
+    """None, or why `version` (the log's version line) is not the one this project is written for."""
+    expected = EXPECTED_VERSIONS.get(code)
+    if expected is None or version.startswith(expected):
+        return None
+    _, _, what = BINARIES[code]
+    return (f"{binary} is not {what}: its log says '{version}' (expected a version line starting "
+            f"'{expected}'; the inputs, the parameter mapping and the baselines are written for {what})")
 
 
 @dataclass
@@ -85,19 +130,42 @@ def run_code(code: str, script: str, directory: Path) -> CodeRun:
     env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     env["OMP_NUM_THREADS"] = "1"
     cmd = [binary, "-in", INPUT_FILE, "-log", LOG_FILE, "-screen", SCREEN_FILE]
+    limit = timeout_seconds()
     t0 = time.perf_counter()
     try:
-        proc = subprocess.run(cmd, cwd=directory, env=env, stdin=subprocess.DEVNULL,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # its own process group, so that a time-out stops whatever it started
+        proc = subprocess.Popen(cmd, cwd=directory, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, start_new_session=True)
     except OSError as e:
         raise HarnessError(f"cannot start {binary}: {e}") from None
+    try:
+        out, err = proc.communicate(timeout=limit if limit > 0 else None)
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except OSError:
+            pass
+        proc.communicate()
+        raise HarnessError(f"{binary} timed out: stopped after {limit:g} s (the limit: --timeout or "
+                           f"{TIMEOUT_ENV}; input and log kept in {directory}); version "
+                           f"{read_version(directory, code)}; last lines of its log:\n{log_tail(directory)}") from None
     seconds = time.perf_counter() - t0
+    version = read_version(directory, code)
     if proc.returncode != 0:
-        extra = (proc.stderr or proc.stdout or "").strip()
-        raise HarnessError(f"{binary} exited with status {proc.returncode} (input and log kept in {directory}); "
+        extra = (err or out or "").strip()
+        how = f"exited with status {proc.returncode}"
+        if proc.returncode < 0:
+            try:
+                how = f"exited with status {proc.returncode} (killed by {signal.Signals(-proc.returncode).name})"
+            except ValueError:
+                pass
+        raise HarnessError(f"{binary} {how} (version {version}; input and log kept in {directory}); "
                            f"last lines of its log:\n{log_tail(directory)}"
                            + (f"\n  stderr: {extra[-2000:]}" if extra else ""))
-    return CodeRun(binary, directory, seconds, read_version(directory, code))
+    why = version_problem(code, binary, version)
+    if why:
+        raise HarnessError(f"wrong version: {why}")
+    return CodeRun(binary, directory, seconds, version)
 
 
 CACHE_ENV = "DEMV_REFERENCE_CACHE"
@@ -136,6 +204,9 @@ def run_code_cached(code: str, script: str, directory: Path) -> CodeRun:
             os.replace(tmp, entry)
             return run
     meta = json.loads((entry / CACHE_META).read_text())
+    why = version_problem(code, binary, meta["version"])
+    if why:
+        raise HarnessError(f"wrong version (cached run {entry}): {why}")
     shutil.copytree(entry, directory, dirs_exist_ok=True)
     (Path(directory) / CACHE_META).unlink()
     return CodeRun(meta["binary"], Path(directory), meta["wall_seconds"], meta["version"])

@@ -10,6 +10,7 @@ PACKAGES=(
   lammps liblammps-dev python3-lammps
   liggghts libliggghts-dev
   python3-numpy python3-pandas python3-matplotlib python3-yaml
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

@@ -33,7 +33,7 @@ from pathlib import Path
 
 from harness.bench import measure, scenes, tables
 from harness.bench.measure import Config, RunFailure
-from harness.core import paths
+from harness.core import atomic, paths
 from harness.core.errors import HarnessError
 
 DEFAULT_OUT = paths.REPO / "runs" / "bench"
@@ -53,6 +53,8 @@ def register(sub):
     p.add_argument("--codes", default=",".join(CODES), help="comma-separated (default: all three)")
     p.add_argument("--threads", default="1,2", help="native threads / reference MPI ranks (default 1,2)")
     p.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory (default runs/bench)")
+    p.add_argument("--resume", action="store_true",
+                   help="skip the configurations DIR/bench.csv or DIR/failures.json already hold (an interrupted run)")
     p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
                    help=f"seconds before a run is killed and recorded as failed (default {DEFAULT_TIMEOUT:g})")
     p.set_defaults(func=run)
@@ -185,6 +187,7 @@ def run(args):
     rows = tables.read_csv(out / tables.CSV_FILE)
     old_failures = tables.read_failures(out)
     new_rows, new_failures, done = [], [], []
+    finished = {tables._key(r) for r in rows} | {tables._key(f) for f in old_failures}
     for scene in scene_names:
         try:
             case_file = scenes.prepare(scene, out)
@@ -194,6 +197,9 @@ def run(args):
             continue
         resolved_by_model = {}
         for config in configs_for(scene, codes, threads):
+            if args.resume and config.key() in finished:
+                _print(f"{scene:18s} {config.label:45s} finished earlier (--resume)")
+                continue
             model = config.model if config.code != "native" else "proposed"
             try:
                 if model not in resolved_by_model:
@@ -240,7 +246,7 @@ def _command_line(args):
 def _write(out, rows, failures, args, started):
     rows = tables.sort_rows(rows, scenes.DEFAULT_SCENES)
     tables.write_csv(out / tables.CSV_FILE, rows)
-    (out / tables.FAILURES_FILE).write_text(json.dumps(failures, indent=1) + "\n")
+    atomic.write_text(out / tables.FAILURES_FILE, json.dumps(failures, indent=1) + "\n")
     versions = _versions(out)
     header = [f"Written by `{_command_line(args)}`"
               f" (started {started}); demv {_commit()}; {_machine()}.",
@@ -250,4 +256,4 @@ def _write(out, rows, failures, args, started):
               "resident set of the process tree (for MPI: of one rank). The reference codes' contacts are sampled "
               "by their thermo output (about 20 samples over the run; its cost is in their loop time), the "
               "native engine counts every step."]
-    (out / tables.MD_FILE).write_text(tables.markdown(out, rows, failures, scenes.DEFAULT_SCENES, header))
+    atomic.write_text(out / tables.MD_FILE, tables.markdown(out, rows, failures, scenes.DEFAULT_SCENES, header))

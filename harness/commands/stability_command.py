@@ -15,6 +15,12 @@ a family's base file given on the command line runs its whole family):
    energy_growth, non_finite, crash) and reports the largest stable dt/t_c
    against the predicted one.
 
+A run that crashes, times out (--timeout, default 600 s, for the reference
+codes) or writes non-finite or unreadable output is classified (crash,
+non_finite) with its reason in `detail`, and the ladder goes on. --resume skips
+the runs an interrupted study finished (DIR/progress.jsonl; the fine native
+references are run again).
+
 The reference codes stop a ladder after --reference-stop consecutive unstable
 rungs (default 2; the rungs above are `not_run`); the native runs every rung.
 
@@ -170,6 +176,8 @@ def _run_one(study, inst, code, model, sets, name):
         return None, f"{where}: {msg}"
     except (RunFormatError, ValueError) as e:
         return None, f"unreadable output: {e}"
+    except OSError as e:  # the runner could not be started at all
+        return None, f"code: cannot start: {e}"
 
 
 def run(args):
@@ -253,6 +261,13 @@ def _instance_runs(args, study, inst, case, pred, note):
                 rows.append(row)
                 classes.append("not_run")
                 continue
+            key = f"{inst.name}__{code}__{model}__{steps}"
+            done = study.progress.get(key)
+            if done is not None:  # --resume: finished by an earlier, interrupted study
+                rows.append(done["row"])
+                classes.append(done["row"]["class"])
+                bad_run = 0 if done["row"]["class"] in stability.STABLE else bad_run + 1
+                continue
             t0 = time.perf_counter()
             r, why = _run_one(study, inst, code, model, list(inst.sets) + time_sets(case, dt, steps),
                               f"{code}__{model}")
@@ -268,6 +283,7 @@ def _instance_runs(args, study, inst, case, pred, note):
                         "mechanical_rise_max": a.mechanical_rise_max, "detail": a.detail,
                         "seconds": time.perf_counter() - t0})
             rows.append(row)
+            study.progress.record(key, row=row)
             classes.append(a.cls)
             bad_run = 0 if a.cls in stability.STABLE else bad_run + 1
         stable, first_bad, bad_cls, acc = stability.largest_stable(

@@ -11,6 +11,15 @@ writes its tables into one output directory:
             ...
         study.write([("table.csv", frame, "%.8g"), ...])
         study.print_notes()
+
+Long runs: a failed run (the code crashed, a non-finite value, a time-out) is
+the command's to record with its reason and go on. Every finished run is noted
+in DIR/progress.jsonl (study.progress: get/record by a key); with --resume a
+study skips the runs noted there (successes and recorded failures alike) and
+refuses a progress file written with other settings. Tables are written
+atomically (harness/core/atomic.py). A reference run is stopped after --timeout
+seconds (default reference/code_runner.DEFAULT_TIMEOUT, 600 s) and reported with
+the tail of its log.
 """
 import argparse
 import shutil
@@ -22,10 +31,15 @@ from typing import Optional
 
 import pandas as pd
 
+from harness.core import atomic
 from harness.core import models as registry
 from harness.core.errors import HarnessError
 from harness.core.runs import load_run
 from harness.execution.execute import RunSpec, execute
+from reference import code_runner
+
+#: the finished runs of a study, for --resume
+PROGRESS_FILE = "progress.jsonl"
 
 #: tries of a run whose runner cannot be started (e.g. while it is being rebuilt), 3 s apart
 START_TRIES = 5
@@ -38,6 +52,11 @@ def add_parser(sub, name, help_text, doc, out_default):
     p.add_argument("--models", default=None,
                    help="comma-separated tangential models (default: every model with a tangential force)")
     p.add_argument("--out", type=Path, help=f"output directory (default {out_default})")
+    p.add_argument("--resume", action="store_true",
+                   help="skip the runs an interrupted study of the same settings finished (DIR/progress.jsonl)")
+    p.add_argument("--timeout", type=float, default=code_runner.DEFAULT_TIMEOUT,
+                   help=f"stop a reference run after this many seconds (default {code_runner.DEFAULT_TIMEOUT:g}; "
+                        "0: no limit)")
     return p
 
 
@@ -66,15 +85,27 @@ class Study:
     keep: Optional[Path] = None   # where the run directories are kept; None: each is removed once read
     notes: list = field(default_factory=list)
     tmp: Optional[Path] = None    # the study's temporary directory (while it is open)
+    progress: Optional[atomic.Progress] = None  # the finished runs (DIR/progress.jsonl)
 
     @classmethod
-    def from_args(cls, args, default_out, keep=None):
+    def from_args(cls, args, default_out, keep=None, settings=None):
+        """`settings`: what makes two studies' runs the same (checked on --resume); default: the arguments."""
         codes = split(args.codes, registry.CODES, "code")
         models = split(args.models, registry.names(), "model") if args.models else \
             [m.name for m in registry.models() if m.tangential_force]
         out = args.out or default_out
         out.mkdir(parents=True, exist_ok=True)
-        return cls(codes, models, out, keep)
+        timeout = getattr(args, "timeout", code_runner.DEFAULT_TIMEOUT)
+        if timeout is not None:
+            if timeout < 0:
+                raise HarnessError("--timeout must be >= 0 seconds (0: no limit)")
+            code_runner.set_timeout(timeout)
+        if settings is None:
+            settings = {k: v for k, v in sorted(vars(args).items())
+                        if k not in ("func", "resume", "timeout", "out", "keep_runs", "command")}
+        study = cls(codes, models, out, keep)
+        study.progress = atomic.Progress(out / PROGRESS_FILE, settings, bool(getattr(args, "resume", False)))
+        return study
 
     def __enter__(self):
         self.tmp = Path(tempfile.mkdtemp(prefix="demv_study_"))
@@ -121,7 +152,7 @@ class Study:
         """Writes each (file name, DataFrame or list of row dicts, float format) into the output directory."""
         for name, frame, float_format in tables:
             frame = frame if isinstance(frame, pd.DataFrame) else pd.DataFrame(frame)
-            frame.to_csv(self.out / name, index=False, float_format=float_format)
+            atomic.write_csv(self.out / name, frame, float_format)
 
     def print_notes(self):
         for n in self.notes:

@@ -33,6 +33,12 @@ left and wall_s_process / wall_s on the right: for a two-particle collision
 the zero-step difference is below the noise of the reference codes' ~0.4 s
 start-up, their loop time is not (work_precision._compute_time).
 
+A run that fails (crash, time-out: --timeout, default 600 s, unreadable or
+non-finite output) is listed in DIR/failures.csv with its reason and its pair's
+finer steps are skipped; the other pairs go on. --resume skips the runs an
+interrupted sweep finished (DIR/progress.jsonl; the fine native references are
+run again).
+
 Writes DIR/sweep.csv (a row per code, model, dt), DIR/orders.csv (fitted order
 per code, model, observable, against reference|analytical, with the fit range),
 DIR/meta.json, DIR/wp_*.png and DIR/dt_*.png; prints a progress line per run
@@ -55,8 +61,9 @@ import pandas as pd
 from harness.analysis import work_precision
 from harness.analysis.critical_dt import describe, predict
 from harness.commands.study import Study, add_parser, time_sets
-from harness.core import paths, resolved_case
+from harness.core import atomic, paths, resolved_case
 from harness.core.errors import HarnessError
+from harness.core.runs import RunFormatError
 from reference import code_runner, lammps_input, liggghts_input, parameter_mapping
 
 DEFAULT_POINTS = 10
@@ -150,6 +157,21 @@ def _loop_time(log):
     return float(m[-1]) if m else math.nan
 
 
+def failure_reason(e):
+    """One line: why a run failed (time-out, crash, wrong version, unreadable output), from its error."""
+    text = str(e).strip()
+    first = text.splitlines()[0] if text else type(e).__name__
+    if isinstance(e, RunFormatError) or isinstance(e, ValueError):
+        return f"unreadable output: {first}"
+    if "timed out" in first:
+        return f"time-out: {first}"
+    if "wrong version" in first:
+        return f"wrong version: {first}"
+    if "exited with status" in first:
+        return f"crash: {first}"
+    return first
+
+
 def _row_errors(row, obs, ref, ana_values):
     for k, v in work_precision.errors_against_reference(obs, ref).items():
         row[f"err_ref_{k}"] = v
@@ -195,7 +217,7 @@ def _sweep(args, study, case, pred):
     ladder = [grid(f) for f in factors]
     ana_values, ana_basis = work_precision.analytical_values(case, pred)
 
-    rows, ref_obs, ref_unc = [], {}, {}
+    rows, ref_obs, ref_unc, failures = [], {}, {}, []
     # fine references, one per model that is swept
     for model in dict.fromkeys(m for _, m in pairs):
         obs = {}
@@ -218,6 +240,18 @@ def _sweep(args, study, case, pred):
             if skip:
                 continue
             sets = list(args.overrides) + time_sets(case, dt, steps)
+            key = f"{code}__{model}__{steps}"
+            done = study.progress.get(key)
+            if done is not None:  # --resume: finished by an earlier, interrupted sweep
+                if "failure" in done:
+                    skip = done["failure"]
+                    failures.append({"code": code, "model": model, "dt": dt, "steps": steps, "reason": skip})
+                    study.notes.append(f"skipped {code}:{model} from dt = {dt:.4g} s on: {skip}")
+                else:
+                    rows.append(done["row"])
+                print(f"  [{k}/{total}] {code}:{model} dt = t_c/{t_c / dt:.1f}: finished earlier (--resume)",
+                      flush=True)
+                continue
             t0 = time.perf_counter()
             try:
                 run_ = study.run(args.case, code, model, sets, f"{code}__{model}__{steps}")
@@ -235,20 +269,27 @@ def _sweep(args, study, case, pred):
                     w, c, w0, c0, loop = time_reference(code, args.case, spec_sets, args.repeats, study.tmp)
                     row.update(wall_s=w, wall_s_process=w, cpu_s=c, wall_s_zero_step=w0, cpu_s_zero_step=c0,
                                wall_s_no_startup=w - w0, cpu_s_no_startup=c - c0, loop_s=loop)
-            except HarnessError as e:
-                skip = str(e).splitlines()[0]
+            except (HarnessError, RunFormatError, ValueError) as e:
+                skip = failure_reason(e)
                 study.notes.append(f"skipped {code}:{model} from dt = {dt:.4g} s on: {skip}")
+                failures.append({"code": code, "model": model, "dt": dt, "steps": steps, "reason": skip})
+                study.progress.record(key, failure=skip)
                 print(f"  [{k}/{total}] {code}:{model}: {skip} -- skipping the pair", flush=True)
+                if "\n" in str(e):
+                    print("\n".join("    " + t for t in str(e).splitlines()[1:9]), flush=True)
                 continue
             _row_errors(row, obs, ref_obs[model], ana_values)
             rows.append(row)
+            study.progress.record(key, row=row)
             print(f"  [{k}/{total}] {code}:{model} dt = t_c/{t_c / dt:.1f} ({steps} steps): wall "
                   f"{row['wall_s']:.3g} s (no start-up {row['wall_s_no_startup']:.3g} s), "
                   f"err post_velocity {row['err_ref_post_velocity']:.2e}, "
                   f"energy residual {row['val_energy_residual']:.2e} [{time.perf_counter() - t0:.1f} s]",
                   flush=True)
+    study.write([("failures.csv", pd.DataFrame(failures, columns=["code", "model", "dt", "steps", "reason"]),
+                  "%.10g")])
     if not rows:
-        raise HarnessError("no run of the sweep succeeded")
+        raise HarnessError("no run of the sweep succeeded" + (f" (failures: {out / 'failures.csv'})" if failures else ""))
     sweep = pd.DataFrame(rows)
     orders_df = work_precision.orders(sweep, ref_unc)
     study.write([("sweep.csv", sweep, "%.10g"), ("orders.csv", orders_df, "%.6g")])
@@ -261,7 +302,7 @@ def _sweep(args, study, case, pred):
                     "compiled out; reference codes: binary wall time, dumps removed, wall_s_no_startup = "
                     "wall_s - wall of the same input with run 0, loop_s = the code's own loop time (plotted); "
                     "all: min of the repeats"}
-    (out / "meta.json").write_text(json.dumps(meta, indent=1, default=float))
+    atomic.write_text(out / "meta.json", json.dumps(meta, indent=1, default=float))
     figs = work_precision.make_figures(out)
     print()
     print(work_precision.summary_table(out))

@@ -2,6 +2,7 @@
 #include "case.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,16 @@ namespace demv {
 
 namespace fs = std::filesystem;
 namespace {
+
+// ---- limits of what a case may hold (hostile input is refused, not run) -------
+
+constexpr std::size_t kMaxCaseBytes = std::size_t{64} << 20;  // 64 MiB of text
+constexpr std::size_t kMaxValues = 2'000'000;                 // nodes of the tree, aliases expanded
+constexpr std::size_t kMaxDepth = 64;                         // nesting levels
+constexpr std::size_t kMaxScalarChars = 65536;                // one value
+constexpr std::size_t kMaxNameChars = 128;                    // the case name (a folder name)
+constexpr std::size_t kMaxOverrideParts = 16;                 // key.path of one --set
+constexpr double kMaxSteps = 1.0e9;                           // time.steps, duration / dt
 
 // ---- the schema: which keys each section allows -------------------------------
 
@@ -124,7 +135,8 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(field, "'" + n.Scalar() + "' is not a number (valid: " + r.text() + ")");
     }
-    if (!std::isfinite(v) || !r.contains(v)) fail(field, "value " + n.Scalar() + " is outside " + r.text());
+    if (!std::isfinite(v)) fail(field, "value " + n.Scalar() + " is not a finite number (valid: " + r.text() + ")");
+    if (!r.contains(v)) fail(field, "value " + n.Scalar() + " is outside " + r.text());
     return v;
   }
 
@@ -140,9 +152,10 @@ class Reader {
     return number(map[key], where + "." + key, r);
   }
 
-  long integer(const YAML::Node& n, const std::string& field, long lo) const {
-    const double v = number(n, field, Range{static_cast<double>(lo), std::numeric_limits<double>::infinity(), false, true});
-    if (std::floor(v) != v || v > 9.0e15) fail(field, "must be a whole number >= " + std::to_string(lo));
+  long integer(const YAML::Node& n, const std::string& field, long lo, double hi = 9.0e15) const {
+    const Range r{static_cast<double>(lo), hi, false, false};
+    const double v = number(n, field, r);
+    if (std::floor(v) != v) fail(field, "must be a whole number in " + r.text());
     return static_cast<long>(v);
   }
 
@@ -215,6 +228,11 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   const std::vector<std::string> parts = split_path(path);
+  if (parts.size() > kMaxOverrideParts)
+    throw CaseError(file, path.substr(0, 80), "--set: a key path of " + std::to_string(parts.size()) +
+                                                  " parts (at most " + std::to_string(kMaxOverrideParts) + ")");
+  for (const auto& part : parts)
+    if (part.empty()) throw CaseError(file, path, "--set: an empty key in the path (expected key.path=value)");
   YAML::Node value;
   try {
     value = YAML::Load(text);
@@ -228,7 +246,7 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
     YAML::Node here = chain.back();
     const bool last = k + 1 == parts.size();
     if (here.IsSequence()) {
-      if (!is_index(part) || std::stoul(part) >= here.size())
+      if (!is_index(part) || part.size() > 9 || std::stoul(part) >= here.size())
         throw CaseError(file, path, "--set: '" + part + "' is not an index of the " + std::to_string(here.size()) +
                                         " entries of '" + join(walked) + "'");
       const std::size_t idx = std::stoul(part);
@@ -247,6 +265,8 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
                                                           : " (valid in " + (where.empty() ? "the case" : where) +
                                                                 ": " + join(*allowed) + ")"));
       }
+      if (!here.IsMap() && !(here.IsNull() && k > 0))
+        throw CaseError(file, path, "--set: '" + join(walked) + "' is a single value, it has no field '" + part + "'");
       if (last) {
         here[part] = value;
         return;
@@ -259,6 +279,105 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
       chain.push_back(here[part]);
     }
     walked.push_back(part);
+  }
+}
+
+
+/// Text, not binary: valid UTF-8 without control bytes (tab, newline and carriage return allowed).
+/// Returns the offset of the first bad byte, or npos.
+std::size_t first_binary_byte(const std::string& t) {
+  std::size_t k = 0;
+  while (k < t.size()) {
+    const auto b = static_cast<unsigned char>(t[k]);
+    if (b < 0x80) {
+      if ((b < 0x20 && b != '\t' && b != '\n' && b != '\r') || b == 0x7f) return k;
+      ++k;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned min = 0;
+    unsigned cp = 0;
+    if ((b & 0xe0) == 0xc0) { len = 2; cp = b & 0x1fu; min = 0x80; }
+    else if ((b & 0xf0) == 0xe0) { len = 3; cp = b & 0x0fu; min = 0x800; }
+    else if ((b & 0xf8) == 0xf0) { len = 4; cp = b & 0x07u; min = 0x10000; }
+    else return k;
+    if (k + len > t.size()) return k;
+    for (std::size_t q = 1; q < len; ++q) {
+      const auto c = static_cast<unsigned char>(t[k + q]);
+      if ((c & 0xc0) != 0x80) return k;
+      cp = (cp << 6) | (c & 0x3fu);
+    }
+    if (cp < min || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return k;
+    k += len;
+  }
+  return std::string::npos;
+}
+
+void check_text(const std::string& t, const std::string& file, const std::string& what) {
+  if (t.size() > kMaxCaseBytes)
+    throw CaseError(file, "", what + " of " + std::to_string(t.size()) + " bytes (at most " +
+                                  std::to_string(kMaxCaseBytes) + ")");
+  const std::size_t bad = first_binary_byte(t);
+  if (bad == std::string::npos) return;
+  const long line = 1 + std::count(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(t[bad])));
+  throw CaseError(file + ":" + std::to_string(line), "",
+                  what + " has binary data: byte " + hex + " at offset " + std::to_string(bad) +
+                      " (valid: UTF-8 text without control characters)");
+}
+
+std::string dotted(const std::vector<std::string>& path) {
+  std::string s;
+  for (const auto& p : path) s += (s.empty() ? "" : ".") + p;
+  return s;
+}
+
+/// Bounds on the tree before any field is read: values counted with aliases
+/// expanded (an alias of an alias ... multiplies), nesting depth, length of a
+/// value, keys that are names and appear once per mapping (YAML forbids
+/// duplicates; yaml-cpp keeps both and reads the first).
+void check_tree(const YAML::Node& n, const std::string& file, std::vector<std::string>& path, std::size_t& count) {
+  if (++count > kMaxValues)
+    throw CaseError(file, dotted(path), "the case holds more than " + std::to_string(kMaxValues) +
+                                            " values with its aliases expanded (aliases that multiply? valid: at most " +
+                                            std::to_string(kMaxValues) + ")");
+  if (path.size() > kMaxDepth)
+    throw CaseError(file, dotted(path).substr(0, 120) + "...",
+                    "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar:
+      if (n.Scalar().size() > kMaxScalarChars)
+        throw CaseError(file, dotted(path), "a value of " + std::to_string(n.Scalar().size()) + " characters (at most " +
+                                                std::to_string(kMaxScalarChars) + ")");
+      return;
+    case YAML::NodeType::Sequence: {
+      std::size_t k = 0;
+      for (const auto& item : n) {
+        path.push_back(std::to_string(k++));
+        check_tree(item, file, path, count);
+        path.pop_back();
+      }
+      return;
+    }
+    case YAML::NodeType::Map: {
+      std::set<std::string> keys;
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar())
+          throw CaseError(file, dotted(path), "a key that is not a name (a list or mapping used as a key)");
+        const std::string& key = kv.first.Scalar();
+        if (key.size() > kMaxScalarChars)
+          throw CaseError(file, dotted(path), "a key of " + std::to_string(key.size()) + " characters");
+        path.push_back(key);
+        if (!keys.insert(key).second)
+          throw CaseError(file, dotted(path).substr(0, 200), "duplicate key (given twice in the same mapping; give it once)");
+        check_tree(kv.second, file, path, count);
+        path.pop_back();
+      }
+      return;
+    }
+    default:
+      return;
   }
 }
 
@@ -275,10 +394,17 @@ void read_time(const Reader& rd, const YAML::Node& root, Case& c) {
   const bool has_steps = !Reader::is_null(t["steps"]);
   if (has_duration == has_steps) rd.fail("time", "give exactly one of duration (s, > 0) and steps (>= 1)");
   if (has_steps) {
-    c.steps = rd.integer(t["steps"], "time.steps", 1);
+    c.steps = rd.integer(t["steps"], "time.steps", 1, kMaxSteps);
   } else {
     const double duration = rd.number(t["duration"], "time.duration", kPositive);
-    c.steps = std::max(1L, std::lround(duration / c.dt));
+    const double steps = std::round(duration / c.dt);
+    if (!(steps <= kMaxSteps)) {
+      std::ostringstream o;
+      o << "duration / dt = " << duration / c.dt << " steps (valid: at most " << kMaxSteps
+        << " steps, duration in (0, " << kMaxSteps * c.dt << "] s for dt = " << c.dt << " s)";
+      rd.fail("time.duration", o.str());
+    }
+    c.steps = std::max(1L, static_cast<long>(steps));
   }
 }
 
@@ -335,6 +461,9 @@ void read_particles_file(const Reader& rd, const YAML::Node& root, Case& c) {
   if (!Reader::is_null(root["particles"])) rd.fail("particles_file", "give either particles or particles_file, not both");
   const std::string name = rd.text(root, "", "particles_file", true);
   const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : fs::path(c.file).parent_path() / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    rd.fail("particles_file", "'" + path.string() + "' is not a regular file (valid: a CSV file, relative to the case file)");
   c.particles = read_particles_csv(path.string());
   std::set<int> ids;
   for (const CaseParticle& p : c.particles) {
@@ -357,7 +486,7 @@ void read_particles(const Reader& rd, const YAML::Node& root, Case& c) {
     rd.check_keys(ps[k], w, kParticleKeys);
     CaseParticle p;
     if (Reader::is_null(ps[k]["id"])) rd.fail(w + ".id", "missing required field (a whole number >= 0)");
-    p.id = static_cast<int>(rd.integer(ps[k]["id"], w + ".id", 0));
+    p.id = static_cast<int>(rd.integer(ps[k]["id"], w + ".id", 0, 2147483647.0));
     if (!ids.insert(p.id).second) rd.fail(w + ".id", "duplicate particle id " + std::to_string(p.id));
     p.material = rd.text(ps[k], w, "material", true);
     if (c.material_index(p.material) < 0) rd.fail(w + ".material", "unknown material '" + p.material + "'");
@@ -454,6 +583,44 @@ void read_domain(const Reader& rd, const YAML::Node& root, Case& c) {
   c.domain = d;
 }
 
+
+/// The name is the run's folder (runs/NAME): letters, digits, '_', '-', '.', not leading '.' or '-'.
+void check_name(const Reader& rd, const std::string& name) {
+  const auto safe = [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-' ||
+           ch == '.';
+  };
+  const bool ok = !name.empty() && name.size() <= kMaxNameChars && std::all_of(name.begin(), name.end(), safe) &&
+                  name.front() != '.' && name.front() != '-';
+  if (!ok) {
+    std::string shown = name.substr(0, 40);
+    for (char& ch : shown)
+      if (!safe(ch)) ch = '?';
+    rd.fail("name", "'" + shown + (name.size() > 40 ? "...'" : "'") + " is not a safe folder name (valid: 1 to " +
+                        std::to_string(kMaxNameChars) +
+                        " of the characters A-Z a-z 0-9 _ - ., not starting with '.' or '-')");
+  }
+}
+
+/// Every particle's mass 4/3 pi R^3 rho and inertia 2/5 m R^2 are positive finite numbers.
+void check_masses(const Reader& rd, const Case& c, bool from_file) {
+  for (std::size_t k = 0; k < c.particles.size(); ++k) {
+    const CaseParticle& p = c.particles[k];
+    const int m = c.material_index(p.material);
+    if (m < 0) continue;
+    const double rho = c.materials[static_cast<std::size_t>(m)].material.density;
+    const double mass = sphere_mass(p.radius, rho);
+    const double inertia = kInertiaFactor * mass * p.radius * p.radius;
+    if (!(mass > 0.0) || !std::isfinite(mass) || !(inertia > 0.0) || !std::isfinite(inertia)) {
+      std::ostringstream o;
+      o << "particle " << p.id << ": radius " << p.radius << " m with density " << rho
+        << " kg/m^3 gives mass " << mass << " kg and inertia " << inertia
+        << " kg m^2 (valid: both positive and finite in double precision)";
+      rd.fail(from_file ? "particles_file" : "particles." + std::to_string(k) + ".radius", o.str());
+    }
+  }
+}
+
 void check_initial_overlaps(const Reader& rd, const Case& c) {
   // candidates closer than R_i + R_j (a neighbour list with a vanishing skin), in the order of the pairs
   Scene s;
@@ -506,11 +673,18 @@ int Case::material_index(const std::string& n) const {
 Case read_case(const YAML::Node& root, const std::string& file);
 
 Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  check_text(text, file, "the case file");
+  for (const auto& o : overrides) check_text(o, "--set", "the override (case file " + file + ")");
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw CaseError(file + ":" + std::to_string(e.mark.line + 1), "",
+                    "malformed YAML: nested deeper than the parser allows (" + e.msg + ")");
   } catch (const YAML::ParserException& e) {
     throw CaseError(file + ":" + std::to_string(e.mark.line + 1), "", "malformed YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw CaseError(file, "", "malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw CaseError(file, "", "a case file must be a YAML mapping (see cases/README.md)");
   // an error in an override, or in a field an override set, names the --set argument
@@ -522,10 +696,19 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
       apply_override(root, file, o);
     } catch (const CaseError& e) {
       throw blame_override(e, o);
+    } catch (const YAML::Exception& e) {
+      throw CaseError("--set '" + o + "'", "", "cannot apply the override: " + e.msg + " (case file " + file + ")");
     }
   }
   try {
-    return read_case(root, file);
+    std::vector<std::string> path;
+    std::size_t count = 0;
+    check_tree(root, file, path, count);
+    try {
+      return read_case(root, file);
+    } catch (const YAML::Exception& e) {  // a shape no check above foresaw: still the file's error, not a crash
+      throw CaseError(file, "", "unexpected YAML structure: " + e.msg);
+    }
   } catch (const CaseError& e) {
     for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {  // the last override of a field wins
       const std::string path = o->substr(0, o->find('='));
@@ -543,12 +726,14 @@ Case read_case(const YAML::Node& root, const std::string& file) {
   Case c;
   c.file = file;
   c.name = rd.text(root, "", "name", true);
+  check_name(rd, c.name);
   c.description = rd.text(root, "", "description", false);
   read_time(rd, root, c);
   c.gravity = rd.vector3(root, "", "gravity", false);
   read_materials(rd, root, c);
   read_contact(rd, root, c);
   read_particles(rd, root, c);
+  check_masses(rd, c, !Reader::is_null(root["particles_file"]));
   read_walls(rd, root, c);
   read_output(rd, root, c);
   read_neighbor(rd, root, c);

@@ -36,6 +36,10 @@ std::vector<std::string_view> split(std::string_view line) {
 std::vector<CaseParticle> read_particles_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw CaseError(path, "", "cannot open the particles file");
+  return parse_particles_csv(in, path);
+}
+
+std::vector<CaseParticle> parse_particles_csv(std::istream& in, const std::string& path) {
   std::string line;
   long line_no = 1;
   if (!std::getline(in, line)) throw CaseError(path, "", "empty file: expected the header id,material,radius,x,y,z");

@@ -4,6 +4,7 @@
 // order; unknown columns are refused). One particle a line; numbers in SI units.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -14,5 +15,8 @@ namespace demv {
 /// Reads `path`; every error is a CaseError naming the file, the line and the
 /// column, and what would have been valid.
 std::vector<CaseParticle> read_particles_csv(const std::string& path);
+
+/// Same, from a stream (`path` names it in errors).
+std::vector<CaseParticle> parse_particles_csv(std::istream& in, const std::string& path);
 
 }  // namespace demv

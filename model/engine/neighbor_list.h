@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -57,10 +58,18 @@ class NeighborList {
     return moved;
   }
 
+  /// Cell coordinates in [0, kMaxCell]: 21 bits each.
+  static constexpr std::int64_t kMaxCell = (std::int64_t{1} << 21) - 1;
   static std::int64_t cell_key(std::int64_t cx, std::int64_t cy, std::int64_t cz) {
-    // 21 bits a coordinate: room for 2 million cells along each axis
-    constexpr std::int64_t kOffset = 1 << 20;
-    return ((cx + kOffset) << 42) | ((cy + kOffset) << 21) | (cz + kOffset);
+    return (cx << 42) | (cy << 21) | cz;
+  }
+  /// A cell coordinate from a double, clamped to [0, kMaxCell] (NaN: 0) before
+  /// the conversion: cells beyond the range merge into the last one, which only
+  /// adds candidates (each is checked by its distance), and no conversion overflows.
+  static std::int64_t clamp_cell(double v) {
+    if (!(v >= 0.0)) return 0;
+    if (v > static_cast<double>(kMaxCell)) return kMaxCell;
+    return static_cast<std::int64_t>(v);
   }
 
   void build(const Scene& s) {
@@ -77,19 +86,28 @@ class NeighborList {
     const Domain& dom = s.domain;
     std::array<std::int64_t, 3> cells_along{0, 0, 0};  // periodic axes: the number of cells (they wrap)
     bool few_cells = false;                              // fewer than 3 along a periodic axis: a cell repeats
+    std::array<double, 3> base{0.0, 0.0, 0.0};        // bounded axes: the lowest particle's cell is 0
     for (int d = 0; d < 3; ++d) {
-      if (!dom.periodic[d]) continue;
-      cells_along[d] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(dom.length(d) / edge)));
+      if (!dom.periodic[d]) {
+        base[d] = std::numeric_limits<double>::infinity();
+        for (const Particle& p : ps)
+          if (const double c = std::floor(p.x[d] / edge); c < base[d]) base[d] = c;
+        continue;
+      }
+      cells_along[d] = std::max<std::int64_t>(1, std::min<std::int64_t>(clamp_cell(std::floor(dom.length(d) / edge)), kMaxCell / 2));
       few_cells = few_cells || cells_along[d] < 3;
     }
-    auto cell_index = [&](double x, int d) {
-      if (!dom.periodic[d]) return static_cast<std::int64_t>(std::floor(x / edge));
+    auto cell_index = [&](double x, int d) -> std::int64_t {
+      if (!dom.periodic[d]) return clamp_cell(std::floor(x / edge) - base[d]);
       const double cell = dom.length(d) / static_cast<double>(cells_along[d]);
-      const auto c = static_cast<std::int64_t>(std::floor((x - dom.lo[d]) / cell));
-      return ((c % cells_along[d]) + cells_along[d]) % cells_along[d];
+      const double c = std::clamp(std::floor((x - dom.lo[d]) / cell), -1.0e15, 1.0e15);  // no overflow (NaN: 0)
+      const auto k = c == c ? static_cast<std::int64_t>(c) : std::int64_t{0};
+      return ((k % cells_along[d]) + cells_along[d]) % cells_along[d];
     };
-    auto wrap_cell = [&](std::int64_t c, int d) {
-      return dom.periodic[d] ? ((c % cells_along[d]) + cells_along[d]) % cells_along[d] : c;
+    // a neighbouring cell, wrapped along periodic axes; -1 beyond the range
+    auto wrap_cell = [&](std::int64_t c, int d) -> std::int64_t {
+      if (dom.periodic[d]) return ((c % cells_along[d]) + cells_along[d]) % cells_along[d];
+      return c < 0 || c > kMaxCell ? -1 : c;
     };
     cells_.clear();
     std::vector<std::array<std::int64_t, 3>> cell_of(ps.size());
@@ -102,8 +120,10 @@ class NeighborList {
       for (std::int64_t dx = -1; dx <= 1; ++dx)
         for (std::int64_t dy = -1; dy <= 1; ++dy)
           for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const auto it = cells_.find(cell_key(wrap_cell(cell_of[i][0] + dx, 0), wrap_cell(cell_of[i][1] + dy, 1),
-                                                 wrap_cell(cell_of[i][2] + dz, 2)));
+            const std::int64_t cx = wrap_cell(cell_of[i][0] + dx, 0), cy = wrap_cell(cell_of[i][1] + dy, 1),
+                               cz = wrap_cell(cell_of[i][2] + dz, 2);
+            if (cx < 0 || cy < 0 || cz < 0) continue;
+            const auto it = cells_.find(cell_key(cx, cy, cz));
             if (it == cells_.end()) continue;
             for (const std::size_t j : it->second) {
               if (j <= i) continue;

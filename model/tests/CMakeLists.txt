@@ -14,6 +14,9 @@ set(DEMV_UNIT_TESTS
   test_particles_file
   test_domain
   test_threads
+  test_hostile_input
+  test_properties
+  test_determinism
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

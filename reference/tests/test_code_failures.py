@@ -3,12 +3,13 @@ read gives a clear error, with the tail of its log."""
 import os
 import stat
 import tempfile
+import time
 import unittest
 from pathlib import Path
 
 from harness.core import paths
 from harness.core.errors import HarnessError
-from reference import run_reference
+from reference import code_runner, run_reference
 
 CASE = paths.CASES / "oblique_binary_45.yaml"
 
@@ -24,7 +25,9 @@ class CodeFailures(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.out = Path(self.tmp.name) / "out"
-        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN")}
+        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN", code_runner.TIMEOUT_ENV,
+                                                     code_runner.CACHE_ENV)}
+        os.environ.pop(code_runner.CACHE_ENV, None)  # the fakes must run, not be read from a cache
 
     def tearDown(self):
         for k, v in self.saved.items():
@@ -55,7 +58,8 @@ class CodeFailures(unittest.TestCase):
         self.assertFalse((self.out / "trajectory.csv").exists())
 
     def test_unreadable_dump_names_the_file(self):
-        os.environ["LIGGGHTS_BIN"] = fake_binary(self.tmp.name, "echo 'LIGGGHTS (fake)' > log.txt\n"
+        os.environ["LIGGGHTS_BIN"] = fake_binary(self.tmp.name, "echo 'LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, "
+                                                                "fake)' > log.txt\n"
                                                                 "echo 'ITEM: TIMESTEP' > atoms.dump\n"
                                                                 "echo 'not a number' >> atoms.dump\n"
                                                                 "exit 0\n")
@@ -64,6 +68,46 @@ class CodeFailures(unittest.TestCase):
         msg = str(ctx.exception)
         self.assertIn("atoms.dump", msg)
         self.assertFalse((self.out / "trajectory.csv").exists())
+
+    def test_wrong_version_names_binary_and_version(self):
+        os.environ["LAMMPS_BIN"] = fake_binary(self.tmp.name, "echo 'LAMMPS (2 Aug 2023)' > log.txt\nexit 0\n")
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "lammps", ["contact.tangential=lammps_mindlin"], self.out, quiet=True)
+        msg = str(ctx.exception)
+        self.assertIn("wrong version", msg)
+        self.assertIn(os.environ["LAMMPS_BIN"], msg)
+        self.assertIn("LAMMPS (2 Aug 2023)", msg)
+        self.assertIn("LAMMPS (29 Sep 2021", msg)
+
+    def test_signal_is_named(self):
+        os.environ["LAMMPS_BIN"] = fake_binary(self.tmp.name, "echo 'LAMMPS (29 Sep 2021)' > log.txt\n"
+                                                              "kill -SEGV $$\n")
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "lammps", ["contact.tangential=lammps_mindlin"], self.out, quiet=True)
+        msg = str(ctx.exception)
+        self.assertIn("SIGSEGV", msg)
+        self.assertIn("LAMMPS (29 Sep 2021)", msg)
+
+    def test_hang_is_stopped_at_the_timeout_with_the_log_tail(self):
+        os.environ["LIGGGHTS_BIN"] = fake_binary(self.tmp.name, "echo 'LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0)' "
+                                                                "> log.txt\necho 'Step 100 hanging' >> log.txt\n"
+                                                                "sleep 60 & wait\n")
+        code_runner.set_timeout(1.0)
+        t0 = time.perf_counter()
+        with self.assertRaises(HarnessError) as ctx:
+            run_reference.run(CASE, "liggghts", ["contact.tangential=liggghts_history"], self.out, quiet=True)
+        self.assertLess(time.perf_counter() - t0, 20.0)
+        msg = str(ctx.exception)
+        self.assertIn("timed out", msg)
+        self.assertIn("after 1 s", msg)
+        self.assertIn("Step 100 hanging", msg)
+
+    def test_timeout_default_is_stated(self):
+        os.environ.pop(code_runner.TIMEOUT_ENV, None)
+        self.assertEqual(code_runner.timeout_seconds(), code_runner.DEFAULT_TIMEOUT)
+        os.environ[code_runner.TIMEOUT_ENV] = "abc"
+        with self.assertRaises(HarnessError):
+            code_runner.timeout_seconds()
 
 
 if __name__ == "__main__":

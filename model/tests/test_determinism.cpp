@@ -1,0 +1,74 @@
+// Determinism (issue 13): the same case run twice by `demv run` gives
+// byte-identical output files, and so does a run on 2 threads against 1
+// (stepper.h). summary.json is compared with its timings masked (wall and
+// loop seconds, particle-steps per second: measurements, not results) and,
+// across thread counts, the thread count it records.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string masked(std::string s, bool mask_threads) {
+  s = std::regex_replace(s, std::regex(R"re("(wall_seconds|loop_seconds|particle_steps_per_second)": *[-+0-9.eE]+)re"),
+                         "\"$1\": T");
+  if (mask_threads) s = std::regex_replace(s, std::regex(R"re("threads": *[0-9]+)re"), "\"threads\": N");
+  return s;
+}
+
+fs::path run(const std::string& case_file, const std::string& out, int threads) {
+  const fs::path dir = fs::temp_directory_path() / ("demv_determinism_" + std::to_string(::getpid())) / out;
+  fs::remove_all(dir);
+  const std::string cmd = std::string(DEMV_BIN) + " run " + DEMV_SOURCE_DIR + "/cases/" + case_file +
+                          " --set output.final=true --threads " + std::to_string(threads) + " --out " + dir.string() +
+                          " > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return dir;
+}
+
+void expect_same_files(const fs::path& a, const fs::path& b, bool mask_threads) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(a)) {
+    const std::string name = entry.path().filename().string();
+    ASSERT_TRUE(fs::exists(b / name)) << name;
+    std::string x = slurp(entry.path()), y = slurp(b / name);
+    if (name == "summary.json") {
+      x = masked(x, mask_threads);
+      y = masked(y, mask_threads);
+    }
+    EXPECT_TRUE(x == y) << name << " differs between " << a << " and " << b;
+    ++files;
+  }
+  EXPECT_GE(files, 5u);  // trajectory, contacts, energy, final, summary
+}
+
+class Determinism : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Determinism, TwoRunsGiveTheSameBytes) {
+  const fs::path a = run(GetParam(), "a", 1), b = run(GetParam(), "b", 1);
+  expect_same_files(a, b, false);
+  const fs::path c = run(GetParam(), "c", 2);
+  expect_same_files(a, c, true);
+  fs::remove_all(a.parent_path());
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Determinism,
+                         ::testing::Values("three_particle.yaml", "oblique_wall_mixed.yaml", "spin_3d_binary.yaml"));
+
+}  // namespace
