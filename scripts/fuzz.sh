@@ -17,8 +17,8 @@ timeout=${FUZZ_TIMEOUT:-2}
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_case fuzz_particles_csv)
 build=build-fuzz
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 \
+flags="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS="$flags" -DDEMV_FUZZ=ON -DDEMV_CASE_TESTS=OFF > "$build.configure.log" 2>&1 \
   || { cat "$build.configure.log"; exit 2; }
 rm -f "$build.configure.log"

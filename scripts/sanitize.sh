@@ -6,7 +6,8 @@
 #                                        with LLVM's libomp and its TSan tool Archer, so OpenMP's own
 #                                        synchronisation is known to TSan; runs test_threads
 # Any sanitizer report fails the test that triggered it (halt_on_error).
-# SANITIZE_LABELS overrides the labels of the address build (a ctest -L regex).
+# SANITIZE_LABELS overrides the labels of the address build (a ctest -L regex),
+# SANITIZE_EXCLUDE (a ctest -E regex) leaves tests out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-address}
@@ -15,7 +16,7 @@ case "$mode" in
   address)
     build=build-asan
     flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
-    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
       || { cat "$build.configure.log"; exit 1; }
     rm -f "$build.configure.log"
@@ -23,8 +24,9 @@ case "$mode" in
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
     labels=${SANITIZE_LABELS:-^(unit|verification)\$}
+    exclude=${SANITIZE_EXCLUDE:-}
     cd "$build"
-    ctest --output-on-failure -j"$jobs" -L "$labels"
+    ctest --output-on-failure -j"$jobs" -L "$labels" ${exclude:+-E "$exclude"}
     ;;
   thread)
     build=build-tsan

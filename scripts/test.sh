@@ -1,10 +1,17 @@
 #!/usr/bin/env bash
 # The test command (README.md): installs what is missing, builds, runs every
-# test label that gates a change.
+# test label that gates a change, then the same C++ code built with
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh, build-asan/)
+# over the `unit` and `verification` labels. DEMV_SANITIZE=0 skips the
+# sanitizer step (it is part of CI: .ci/run calls this script).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 GATING_LABELS="unit reference verification"
-cd build
-ctest --output-on-failure -j"$(nproc)" -L "^(${GATING_LABELS// /|})\$"
+(cd build && ctest --output-on-failure -j"$(nproc)" -L "^(${GATING_LABELS// /|})\$")
+if [ "${DEMV_SANITIZE:-1}" != 0 ]; then
+  t0=$(date +%s)
+  bash scripts/sanitize.sh address
+  echo "test: the ASan/UBSan build and its tests took $(( $(date +%s) - t0 )) s"
+fi

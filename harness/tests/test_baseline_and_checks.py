@@ -6,6 +6,29 @@ from harness.verification import baseline
 from harness.verification.checks import Check
 
 
+class _FakeRun:
+    def __init__(self, code, version):
+        self.summary = {"code": code, "code_version": version}
+
+
+class StampedVersions(unittest.TestCase):
+    base = {"stamp": {"codes": {"lammps": "LAMMPS (29 Sep 2021 - Update 2)",
+                                "liggghts": "LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled x)"}},
+            "regenerate": "build/bin/harness baseline --update cases/x.yaml", "numbers": {}}
+
+    def test_same_versions_pass(self):
+        runs = {"lammps:lammps_mindlin": _FakeRun("lammps", "LAMMPS (29 Sep 2021 - Update 2)"), "native:x": "failed"}
+        self.assertEqual(baseline.version_mismatches("x.yaml", self.base, runs), [])
+
+    def test_another_version_names_both(self):
+        runs = {"lammps:lammps_mindlin": _FakeRun("lammps", "LAMMPS (29 Sep 2021 - Update 3)")}
+        msgs = baseline.version_mismatches("x.yaml", self.base, runs)
+        self.assertEqual(len(msgs), 1)
+        self.assertIn("Update 2", msgs[0])
+        self.assertIn("Update 3", msgs[0])
+        self.assertIn("harness baseline --update cases/x.yaml", msgs[0])
+
+
 class Moved(unittest.TestCase):
     def setUp(self):
         self.base = {"tolerance": 1e-8, "floor": 1e-12, "regenerate": "build/bin/harness baseline --update cases/x.yaml",

@@ -72,3 +72,19 @@ def moved(case, numbers, baseline):
             out.append(f"{key}: {new:.12g}, baseline {old:.12g}: moved by {new - old:+.3e} (relative {err:.3e} > "
                        f"tolerance {tol:.1e}); if the change is intended, regenerate with `{regen}`")
     return out
+
+
+def version_mismatches(case, baseline, runs):
+    """Messages for every reference code whose version now differs from the one the baseline was stamped
+    with (stamp.codes): its numbers were verified with that version, not this one."""
+    stamped = (baseline.get("stamp") or {}).get("codes") or {}
+    now = stamp(runs)["codes"]
+    regen = baseline.get("regenerate", f"build/bin/harness baseline --update cases/{Path(case).name}")
+    out = []
+    for code, version in sorted(now.items()):
+        old = stamped.get(code)
+        if old is not None and version != old:
+            out.append(f"{code}: the baseline was stamped with '{old}', this run used '{version}': the verified "
+                       f"numbers belong to the stamped version; install it, or check the numbers and regenerate "
+                       f"with `{regen}`")
+    return out

@@ -59,5 +59,5 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
             result.baseline_messages = [f"no baseline for {case.name}: create it with "
                                         f"`build/bin/harness baseline --update cases/{case.name}`"]
         else:
-            result.baseline_messages = baseline.moved(case, numbers, b)
+            result.baseline_messages = baseline.version_mismatches(case, b, runs) + baseline.moved(case, numbers, b)
     return result

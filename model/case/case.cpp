@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "case_error.h"
 #include "particles_csv.h"
 #include "../engine/neighbor_list.h"

@@ -320,7 +320,9 @@ TEST_P(Invariance, UnderRigidMotionAndRelabelling) {
     for (std::size_t k = 0; k < ea.size(); ++k) {
       const double scale = std::fabs(base.e0() - base.ledger.front().pe_grav) + std::fabs(base.ledger.front().pe_grav);
       EXPECT_NEAR(ea[k], ec[k], 1e-9 * scale) << EnergyLedger::kTermNames[k] << " relabelled";
-      if (k != 2) EXPECT_NEAR(ea[k], eb[k], 1e-9 * scale) << EnergyLedger::kTermNames[k] << " rotated";
+      if (k != 2) {
+        EXPECT_NEAR(ea[k], eb[k], 1e-9 * scale) << EnergyLedger::kTermNames[k] << " rotated";
+      }
     }
   }
 }
