@@ -95,6 +95,9 @@ file(CHMOD ${CMAKE_BINARY_DIR}/bin/harness PERMISSIONS OWNER_READ OWNER_WRITE OW
 # replica pair (label `reference`); a case file added to cases/ becomes tests
 # with no CMake edit.
 option(DEMV_CASE_TESTS "register the tests the case files declare (runs the harness at configure time)" ON)
+# where the tests keep the reference codes' runs (reference/code_runner.py); the sanitizer build
+# points it at the main build's, so LIGGGHTS and LAMMPS (not instrumented) do not run twice
+set(DEMV_REFERENCE_CACHE_DIR "${CMAKE_BINARY_DIR}/reference-cache" CACHE PATH "reference-run cache of the tests")
 file(GLOB DEMV_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMV_CASES})
 if(DEMV_CASE_TESTS)
@@ -117,6 +120,6 @@ if(DEMV_CASE_TESTS)
     add_test(NAME ${name} COMMAND ${CMAKE_BINARY_DIR}/bin/harness ${fields} ${case})
     # every reference run of a case happens once: the tests share it (reference/code_runner.py)
     set_tests_properties(${name} PROPERTIES LABELS ${label}
-      ENVIRONMENT "DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
+      ENVIRONMENT "DEMV_REFERENCE_CACHE=${DEMV_REFERENCE_CACHE_DIR}")
   endforeach()
 endif()

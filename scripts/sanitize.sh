@@ -17,6 +17,7 @@ case "$mode" in
     build=build-asan
     flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
+      -DDEMV_REFERENCE_CACHE_DIR="$PWD/build/reference-cache" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
       || { cat "$build.configure.log"; exit 1; }
     rm -f "$build.configure.log"
