@@ -100,7 +100,9 @@ TEST(Hostile, HugeStrings) {
   refused(replaced("name: good", "name: good\ndescription: " + std::string(100000, 'x')),
           {"description", "a value of 100000 characters", "at most 65536"});
   refused(replaced("name: good", "name: " + std::string(300, 'n')), {"name", "not a safe folder name", "128"});
-  refused(replaced("glass: {", std::string(70000, 'k') + ": {"), {"a key of 70000 characters"});
+  // an implicit key is at most 1024 characters in YAML (the parser refuses it); an explicit one is not
+  refused(replaced("glass: {", std::string(2000, 'k') + ": {"), {"malformed YAML"});
+  refused(replaced("  glass: {", "  ? " + std::string(70000, 'k') + "\n  : {"), {"a key of 70000 characters"});
 }
 
 TEST(Hostile, NanAndInf) {
