@@ -465,7 +465,7 @@ void read_particles_file(const Reader& rd, const YAML::Node& root, Case& c) {
   const fs::path path = fs::path(name).is_absolute() ? fs::path(name) : fs::path(c.file).parent_path() / name;
   std::error_code ec;
   if (!fs::exists(path, ec))
-    rd.fail("particles_file", "'" + path.string() + "': no such file (valid: a CSV file, relative to the case file)");
+    rd.fail("particles_file", "'" + path.string() + "': cannot open the particles file: no such file (valid: a CSV file, relative to the case file)");
   if (!fs::is_regular_file(path, ec))
     rd.fail("particles_file", "'" + path.string() + "' is not a regular file (valid: a CSV file, relative to the case file)");
   c.particles = read_particles_csv(path.string());

@@ -1,7 +1,7 @@
 // Determinism (issue 13): the same case run twice by `demv run` gives
 // byte-identical output files, and so does a run on 2 threads against 1
 // (stepper.h). summary.json is compared with its timings masked (wall and
-// loop seconds, particle-steps per second: measurements, not results) and,
+// loop seconds, particle-steps per second, peak memory: measurements, not results) and,
 // across thread counts, the thread count it records.
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ std::string slurp(const fs::path& p) {
 }
 
 std::string masked(std::string s, bool mask_threads) {
-  s = std::regex_replace(s, std::regex(R"re("(wall_seconds|loop_seconds|particle_steps_per_second)": *[-+0-9.eE]+)re"),
+  s = std::regex_replace(s, std::regex(R"re("(wall_seconds|loop_seconds|particle_steps_per_second|peak_rss_mb)": *[-+0-9.eE]+)re"),
                          "\"$1\": T");
   if (mask_threads) s = std::regex_replace(s, std::regex(R"re("threads": *[0-9]+)re"), "\"threads\": N");
   return s;
