@@ -25,7 +25,7 @@ namespace {
 // ---- limits of what a case may hold (hostile input is refused, not run) -------
 
 constexpr std::size_t kMaxCaseBytes = std::size_t{64} << 20;  // 64 MiB of text
-constexpr std::size_t kMaxValues = 2'000'000;                 // nodes of the tree, aliases expanded
+constexpr std::size_t kMaxValues = 250'000;                   // nodes of the tree, aliases expanded (~12k inline particles)
 constexpr std::size_t kMaxDepth = 64;                         // nesting levels
 constexpr std::size_t kMaxScalarChars = 65536;                // one value
 constexpr std::size_t kMaxNameChars = 128;                    // the case name (a folder name)

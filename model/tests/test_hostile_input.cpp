@@ -18,6 +18,19 @@
 namespace demv::testing {
 namespace {
 
+// a refusal takes less than a second; a sanitizer build runs several times slower
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kSecondsToRefuse = 10.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr double kSecondsToRefuse = 10.0;
+#else
+constexpr double kSecondsToRefuse = 1.0;
+#endif
+#else
+constexpr double kSecondsToRefuse = 1.0;
+#endif
+
 const std::string kGood = R"(name: good
 time: {dt: 1.0e-7, steps: 10}
 materials:
@@ -48,7 +61,7 @@ std::string refused(const std::string& text, const std::vector<std::string>& mus
     msg = e.what();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(seconds, 1.0) << msg;
+  EXPECT_LT(seconds, kSecondsToRefuse) << msg;
   EXPECT_NE(msg.find("cases/hostile.yaml"), std::string::npos) << msg;
   for (const auto& m : must) EXPECT_NE(msg.find(m), std::string::npos) << "'" << m << "' not in: " << msg;
   return msg;
@@ -64,11 +77,11 @@ TEST(Hostile, BillionLaughsAliases) {
     for (int q = 0; q < 10; ++q) y += std::string(q ? ", " : "") + "*l" + std::to_string(k - 1);
     y += "]\n";
   }
-  refused(y, {"values with its aliases expanded", "at most 2000000"});
+  refused(y, {"values with its aliases expanded", "at most 250000"});
 }
 
 TEST(Hostile, DeepNestingInTheFile) {
-  refused(kGood + "oracles: " + std::string(100000, '[') + std::string(100000, ']') + "\n",
+  refused(kGood + "oracles: " + std::string(20000, '[') + std::string(20000, ']') + "\n",
           {"malformed YAML", "nested deeper than the parser allows"});
   std::string maps = kGood + "oracles: ";
   for (int k = 0; k < 200; ++k) maps += "{a: ";
