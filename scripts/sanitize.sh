@@ -40,7 +40,9 @@ case "$mode" in
     archer=/usr/lib/llvm-14/lib/libarcher.so
     [ -f "$archer" ] || { echo "sanitize: $archer missing (Debian libomp-14-dev); OpenMP would give false reports" >&2; exit 1; }
     export OMP_TOOL_LIBRARIES=$archer
-    export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+    # Debian's libomp is not built with TSan: its own locks at thread-pool start-up show as races inside
+    # libomp (no demv frame on top); scripts/tsan.supp ignores what libomp calls, Archer the rest of OpenMP
+    export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp}
     export ARCHER_OPTIONS=${ARCHER_OPTIONS:-verbose=1}
     "$build/bin/test_threads"
     ;;
