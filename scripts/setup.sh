@@ -11,6 +11,7 @@ PACKAGES=(
   liggghts libliggghts-dev
   python3-numpy python3-pandas python3-matplotlib python3-yaml
   chromium fonts-dejavu-core
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev libomp-14-dev
 )
 
 missing=()

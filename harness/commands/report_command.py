@@ -29,6 +29,7 @@ from harness.report.digest import digest
 from harness.report.report_writer import Report, slug
 from harness.report.tables import diff_rows, friction_limit_of, observable_rows
 from harness.verification.case import run_case
+from reference import code_runner
 
 DEFAULT_OUT = paths.REPO / "reports" / "latest"
 DEFAULT_RUNS = paths.REPO / "runs" / "report"
@@ -47,6 +48,9 @@ def register(sub):
                    help="harness bench output to include (default runs/bench)")
     p.add_argument("--families", type=Path, default=paths.REPO / "runs" / "families",
                    help="harness family outputs of cases/chung_ooi/ to include (default runs/families)")
+    p.add_argument("--timeout", type=float, default=code_runner.DEFAULT_TIMEOUT,
+                   help=f"seconds one reference-code run may take before it is stopped and reported with the tail "
+                        f"of its log (default {code_runner.DEFAULT_TIMEOUT:g}; 0: no limit)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                    help="cases run at a time, each in its own process (default: the number of cores); the "
                         "report is the same for every value")
@@ -106,6 +110,7 @@ def case_figures(result, fig_dir):
 
 def run(args):
     cases = args.cases or sorted(paths.CASES.glob("*.yaml"))
+    code_runner.set_timeout(args.timeout)       # inherited by the worker processes
     out = args.out
     if out.exists():
         shutil.rmtree(out)
