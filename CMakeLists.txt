@@ -147,9 +147,12 @@ foreach(stem test1_glass test2_aluminium_alloy)
 endforeach()
 # `tangential proposed` inside the installed LIGGGHTS (model/liggghts), when
 # its development files (Debian libliggghts-dev) are there.
+option(DEMV_BUILD_LIGGGHTS_PLUGIN "build model/liggghts when libliggghts-dev is installed" ON)
 find_path(LIGGGHTS_INCLUDE_DIR contact_models.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
 find_library(LIGGGHTS_LIBRARY NAMES liggghts)
-if(LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
+if(NOT DEMV_BUILD_LIGGGHTS_PLUGIN)
+  message(STATUS "DEMV_BUILD_LIGGGHTS_PLUGIN=OFF: libdemv_liggghts is not built")
+elseif(LIGGGHTS_INCLUDE_DIR AND LIGGGHTS_LIBRARY)
   add_subdirectory(model/liggghts)
 else()
   message(STATUS "LIGGGHTS headers or library not found (libliggghts-dev): libdemv_liggghts is not built")

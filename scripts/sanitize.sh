@@ -17,11 +17,14 @@ case "$mode" in
     build=build-asan
     flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
-      -DDEMV_REFERENCE_CACHE_DIR="$PWD/build/reference-cache" \
+      -DDEMV_REFERENCE_CACHE_DIR="$PWD/build/reference-cache" -DDEMV_BUILD_LIGGGHTS_PLUGIN=OFF \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
       || { cat "$build.configure.log"; exit 1; }
     rm -f "$build.configure.log"
     cmake --build "$build" -j"$jobs"
+    # LIGGGHTS runs `tangential proposed` with the main build's (uninstrumented) plugin: the sanitizers check
+    # demv's own processes, and an ASan library cannot be preloaded into the stock binary
+    export DEMV_LIGGGHTS_PLUGIN=${DEMV_LIGGGHTS_PLUGIN:-$PWD/build/lib/libdemv_liggghts.so}
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
     labels=${SANITIZE_LABELS:-^(unit|verification)\$}

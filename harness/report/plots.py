@@ -32,11 +32,16 @@ def style(_k, label):
             "lw": 1.0 if code == "native" else 1.6}
 
 
-def _legend_right(fig, ax, fontsize=7):
+def _finish_legend_right(fig, ax, path, fontsize=7):
+    """Lays the figure out with its legend to the right of the axes (outside the data) and saves it."""
+    fig.tight_layout()
     handles, labels = ax.get_legend_handles_labels()
     if handles:
         fig.legend(handles, labels, loc="center left", bbox_to_anchor=(0.78, 0.5), fontsize=fontsize, frameon=False)
         fig.subplots_adjust(right=0.77)
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path
 
 
 def _finish(fig, path, rect=None):
@@ -80,11 +85,7 @@ def energy_stack(run, path):
     ax.set_xlabel("time [us]")
     ax.set_ylabel("energy / E0 [-]")
     ax.set_title(f"energy ledger: {run.label}", fontsize=9)
-    fig.tight_layout()
-    _legend_right(fig, ax)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
+    return _finish_legend_right(fig, ax, path)
 
 
 def residuals(runs, path):
@@ -99,11 +100,7 @@ def residuals(runs, path):
     ax.set_yscale("log")
     ax.set_xlabel("time [us]")
     ax.set_ylabel("|residual| / E0 [-]  (log)")
-    fig.tight_layout()
-    _legend_right(fig, ax)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
+    return _finish_legend_right(fig, ax, path)
 
 
 def friction_limit(runs, path, limits):
@@ -123,8 +120,4 @@ def friction_limit(runs, path, limits):
             ax.plot(first.time * 1e6, lim(first.fn.values), ls=":", color=st["color"], lw=0.8)
     ax.set_xlabel("time [us]")
     ax.set_ylabel("|F_t| [N]  (dotted: friction limit)")
-    fig.tight_layout()
-    _legend_right(fig, ax)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
+    return _finish_legend_right(fig, ax, path)
