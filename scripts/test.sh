@@ -2,7 +2,7 @@
 # The test command (README.md): installs what is missing, builds, runs every
 # test label that gates a change, then the same C++ code built with
 # AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh, build-asan/)
-# over the `unit` and `verification` labels. DEMV_SANITIZE=0 skips the
+# over the `unit` label (scripts/sanitize.sh alone: `unit` and `verification`). DEMV_SANITIZE=0 skips the
 # sanitizer step (it is part of CI: .ci/run calls this script).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +12,7 @@ GATING_LABELS="unit reference verification report benchmark-published liggghts-p
 (cd build && ctest --output-on-failure -j"$(nproc)" -L "^(${GATING_LABELS// /|})\$")
 if [ "${DEMV_SANITIZE:-1}" != 0 ]; then
   t0=$(date +%s)
-  bash scripts/sanitize.sh address
+  # the unit label keeps CI within 30 minutes; `bash scripts/sanitize.sh address` alone adds verification
+  SANITIZE_LABELS="${SANITIZE_LABELS:-^unit\$}" bash scripts/sanitize.sh address
   echo "test: the ASan/UBSan build and its tests took $(( $(date +%s) - t0 )) s"
 fi
