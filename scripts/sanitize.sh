@@ -15,7 +15,7 @@ jobs=$(nproc)
 case "$mode" in
   address)
     build=build-asan
-    flags="-O1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"  # no -g: with it the assembler takes 3 GB and most of the time on the large files (reports keep function names)
+    flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
       -DDEMV_REFERENCE_CACHE_DIR="$PWD/build/reference-cache" -DDEMV_BUILD_LIGGGHTS_PLUGIN=OFF \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
