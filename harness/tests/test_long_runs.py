@@ -4,7 +4,6 @@
 import argparse
 import json
 import os
-import stat
 import tempfile
 import time
 import unittest
@@ -17,13 +16,8 @@ from harness.commands.study import PROGRESS_FILE, Study
 from harness.core import atomic
 from harness.core.errors import HarnessError
 from reference import code_runner
+from reference.tests.fakes import fake_binary
 
-
-def fake_binary(directory, body):
-    p = Path(directory) / "fake_code"
-    p.write_text("#!/bin/sh\n" + body)
-    p.chmod(p.stat().st_mode | stat.S_IEXEC)
-    return str(p)
 
 
 class Atomic(unittest.TestCase):

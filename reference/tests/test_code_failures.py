@@ -1,7 +1,6 @@
 """A reference code that is missing, crashes, or writes a dump that cannot be
 read gives a clear error, with the tail of its log."""
 import os
-import stat
 import tempfile
 import time
 import unittest
@@ -10,15 +9,10 @@ from pathlib import Path
 from harness.core import paths
 from harness.core.errors import HarnessError
 from reference import code_runner, run_reference
+from reference.tests.fakes import fake_binary
 
 CASE = paths.CASES / "oblique_binary_45.yaml"
 
-
-def fake_binary(directory, body):
-    p = Path(directory) / "fake_code"
-    p.write_text("#!/bin/sh\n" + body)
-    p.chmod(p.stat().st_mode | stat.S_IEXEC)
-    return str(p)
 
 
 class CodeFailures(unittest.TestCase):
