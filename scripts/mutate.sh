@@ -2,9 +2,9 @@
 # Mutation testing: the suite's power to see wrong physics. Seeds each bug of
 # scripts/mutants.txt, one at a time, into a scratch copy of the committed tree
 # (a git worktree under $DEMV_MUTANT_DIR, default /tmp/demv-mutants), rebuilds,
-# and runs the gates: the C++ unit tests, then `harness verify` on every case,
-# first with the oracles alone (--no-baseline), then with the baselines. A
-# mutant is killed by the first gate that fails. Prints a table and the score,
+# and runs the gates (below, cheapest first): the oracles alone, then the stored
+# baselines. A mutant is killed by the first gate that fails; ctest stops at
+# its first failing test. Prints a table and the score,
 # and writes it to $DEMV_MUTANT_DIR/mutants.csv.
 #   bash scripts/mutate.sh [ID ...]        (default: every mutant)
 # Minutes per mutant: a kernel header rebuilds the engine's instantiations.
@@ -23,20 +23,39 @@ cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DDEMV_CASE_TESTS=O
 cmake --build "$work/build" -j"$(nproc)" > "$root/build.log" 2>&1 || { tail -20 "$root/build.log"; exit 2; }
 export DEMV_BUILD_DIR="$work/build" DEMV_REFERENCE_CACHE="$root/reference-cache"
 
-# the gates, in order; prints the first that fails (empty: the mutant survives)
-first_failure() {
-  local mode=$1  # oracles | baselines
-  if [ "$mode" = oracles ]; then
-    if ! (cd "$work/build" && ctest -L unit -E '^python\.' -j"$(nproc)" > "$root/unit.log" 2>&1); then
-      echo "unit $(grep -m1 -E '^[[:space:]]+[0-9]+ - .*\((Failed|SEGFAULT|Timeout|Exception|Subprocess aborted)\)' "$root/unit.log" | sed -E 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/')"
-      return
-    fi
+# the gates, cheapest first; prints the first that fails (empty: the mutant survives)
+#   oracles  : C++ unit tests; `harness verify --no-baseline` on every case (its
+#              analytical oracles and the cross-code replicas, liggghts:proposed
+#              included); the plugin against native proposed and its own ledger
+#              (label liggghts-plugin); the Chung & Ooi theory (benchmark-published)
+#   baselines: `harness verify` with the stored baselines on every case
+ctest_gate() {  # LABEL [EXCLUDE]: the first failing test of the label, if any
+  local label=$1 exclude=${2:-}
+  local args=(-L "$label" --stop-on-failure -j"$(nproc)")
+  [ -n "$exclude" ] && args+=(-E "$exclude")
+  if ! (cd "$work/build" && ctest "${args[@]}" > "$root/ctest.log" 2>&1); then
+    echo "$label $(grep -m1 -E '^[[:space:]]+[0-9]+ - .*\((Failed|SEGFAULT|Timeout|Exception|Subprocess aborted)\)' "$root/ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/')"
   fi
-  local flag=""; [ "$mode" = oracles ] && flag="--no-baseline"
+}
+verify_gate() {  # --no-baseline or nothing
+  local flag=${1:-}
   for c in "$work"/cases/*.yaml; do
     (cd "$work" && "$work/build/bin/harness" verify "$c" $flag > "$root/verify.log" 2>&1) \
       || { echo "verify $(basename "$c" .yaml)$([ -n "$flag" ] && echo " (oracles)")"; return; }
   done
+}
+first_failure() {
+  local mode=$1 by=""  # oracles | baselines
+  if [ "$mode" = oracles ]; then
+    by=$(ctest_gate unit '^python\.'); [ -n "$by" ] && { echo "$by"; return; }
+    by=$(verify_gate --no-baseline); [ -n "$by" ] && { echo "$by"; return; }
+    if [ -f "$work/build/lib/libdemv_liggghts.so" ]; then
+      by=$(ctest_gate liggghts-plugin); [ -n "$by" ] && { echo "$by"; return; }
+    fi
+    by=$(ctest_gate benchmark-published); [ -n "$by" ] && { echo "$by"; return; }
+  else
+    verify_gate
+  fi
 }
 
 echo "id,killed_without_baselines_by,killed_with_baselines_by" > "$root/mutants.csv"
