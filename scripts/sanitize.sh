@@ -15,7 +15,9 @@ jobs=$(nproc)
 case "$mode" in
   address)
     build=build-asan
-    flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    # -O0: the stepper's 160 instantiations compile in less than half the time of -O1 (one
+    # instantiation file: 32 s against 71 s), for tests that run slower; ASan sees as much
+    flags="-O0 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
       -DDEMV_REFERENCE_CACHE_DIR="$PWD/build/reference-cache" -DDEMV_BUILD_LIGGGHTS_PLUGIN=OFF \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
