@@ -8,7 +8,7 @@ written for (EXPECTED_VERSIONS) is refused, naming the binary and the version
 found.
 
 With DEMV_REFERENCE_CACHE=DIR (set for the tests by CMakeLists.txt) a run is
-kept in DIR under the hash of the code, the binary (path, size, mtime) and the
+kept in DIR under the hash of the code, the binary (path, size, mtime), a preloaded plugin (path, content) and the
 input script, and the same run asked for again (another test of the same case)
 is read from there instead of run twice. Only the code's own files are cached:
 the conversion (`demv replay`) is redone every time, so a change of the native
@@ -193,9 +193,9 @@ CACHE_META = "demv-cache.json"
 def _cache_key(code: str, binary: str, script: str, preload=None) -> str:
     st = os.stat(binary)
     parts = [code, os.path.realpath(binary), str(st.st_size), str(st.st_mtime_ns), script]
-    if preload:
-        pst = os.stat(preload)
-        parts += [os.path.realpath(preload), str(pst.st_size), str(pst.st_mtime_ns)]
+    if preload:  # by content: a rebuild that changes nothing in the plugin keeps its runs
+        with open(preload, "rb") as f:
+            parts += [os.path.realpath(preload), hashlib.sha256(f.read()).hexdigest()]
     h = hashlib.sha256()
     for part in parts:
         h.update(part.encode())

@@ -18,7 +18,9 @@ git worktree remove --force "$work" >/dev/null 2>&1 || rm -rf "$work"
 git worktree prune
 git worktree add --detach "$work" HEAD >/dev/null || { echo "mutate: cannot create the scratch worktree" >&2; exit 2; }
 trap 'cd "$repo"; git worktree remove --force "$work" >/dev/null 2>&1; git worktree prune' EXIT
-cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DDEMV_CASE_TESTS=OFF > "$root/configure.log" 2>&1 \
+# -O1: a mutant rebuilds most of the code, in about two thirds of the time of -O3; no benchmarks
+cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -DNDEBUG" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON -DDEMV_CASE_TESTS=OFF > "$root/configure.log" 2>&1 \
   || { tail -20 "$root/configure.log"; exit 2; }
 cmake --build "$work/build" -j"$(nproc)" > "$root/build.log" 2>&1 || { tail -20 "$root/build.log"; exit 2; }
 export DEMV_BUILD_DIR="$work/build" DEMV_REFERENCE_CACHE="$root/reference-cache"
@@ -59,12 +61,13 @@ first_failure() {
 }
 
 echo "id,killed_without_baselines_by,killed_with_baselines_by" > "$root/mutants.csv"
-printf "%-30s %-42s %s\n" "mutant" "killed by (oracles only)" "killed by (with baselines)"
+printf "%-30s %-42s %-42s %s\n" "mutant" "killed by (oracles only)" "killed by (with baselines)" "time"
 total=0; killed_o=0; killed_b=0
 while IFS='|' read -r id file script what; do
   case "$id" in ''|'#'*) continue ;; esac
   if [ $# -gt 0 ] && ! printf '%s\n' "$@" | grep -qx "$id"; then continue; fi
   total=$((total + 1))
+  t_mutant=$(date +%s)
   cp "$work/$file" "$root/original"
   sed -i -e "$script" "$work/$file"
   if cmp -s "$work/$file" "$root/original"; then
@@ -81,7 +84,7 @@ while IFS='|' read -r id file script what; do
   cp "$root/original" "$work/$file"
   [ -n "$by_o" ] && killed_o=$((killed_o + 1))
   [ -n "$by_b" ] && killed_b=$((killed_b + 1))
-  printf "%-30s %-42s %s\n" "$id" "${by_o:-SURVIVES}" "${by_b:-SURVIVES}"
+  printf "%-30s %-42s %-42s %ss\n" "$id" "${by_o:-SURVIVES}" "${by_b:-SURVIVES}" "$(( $(date +%s) - t_mutant ))"
   echo "$id,${by_o:-survives},${by_b:-survives}" >> "$root/mutants.csv"
 done < "$repo/scripts/mutants.txt"
 echo "score: $killed_o of $total killed by the oracles alone, $killed_b of $total with the baselines"

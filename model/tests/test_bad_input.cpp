@@ -10,24 +10,11 @@
 namespace demv::testing {
 namespace {
 
-const std::string kGood = R"(name: good
-time: {dt: 1.0e-7, steps: 10}
-materials:
-  glass: {youngs_modulus: 7.0e10, poisson_ratio: 0.25, density: 2500}
-contact: {normal: hertz, tangential: proposed, restitution: 0.9, friction: 0.3}
-particles:
-  - {id: 1, material: glass, radius: 1.0e-3, position: [-0.0011, 0, 0], velocity: [1, 0, 0]}
-  - {id: 2, material: glass, radius: 1.0e-3, position: [0.0011, 0, 0]}
-walls:
+const std::string kGood = kTwoSphereCase + R"(walls:
   - {type: plane, point: [0, 0, -0.01], normal: [0, 0, 1], material: glass}
 )";
 
-std::string replaced(const std::string& from, const std::string& to) {
-  std::string s = kGood;
-  const auto pos = s.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return s.replace(pos, from.size(), to);
-}
+std::string replaced(const std::string& from, const std::string& to) { return replaced_in(kGood, from, to); }
 
 struct Bad {
   const char* label;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <gtest/gtest.h>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,25 @@ inline Captured run_captured(const Case& c, int threads = 1) {
 
 inline Case case_from(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   return parse_case(yaml, "<test>", overrides);
+}
+
+/// Two glass spheres, one moving onto the other: a valid case the input tests
+/// spoil one field at a time.
+inline const std::string kTwoSphereCase = R"(name: good
+time: {dt: 1.0e-7, steps: 10}
+materials:
+  glass: {youngs_modulus: 7.0e10, poisson_ratio: 0.25, density: 2500}
+contact: {normal: hertz, tangential: proposed, restitution: 0.9, friction: 0.3}
+particles:
+  - {id: 1, material: glass, radius: 1.0e-3, position: [-0.0011, 0, 0], velocity: [1, 0, 0]}
+  - {id: 2, material: glass, radius: 1.0e-3, position: [0.0011, 0, 0]}
+)";
+
+/// `text` with the first `from` replaced by `to` (a test failure if `from` is absent).
+inline std::string replaced_in(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return pos == std::string::npos ? text : text.replace(pos, from.size(), to);
 }
 
 inline std::string num(double v) {
