@@ -130,24 +130,30 @@ def wall_base(name, desc, mat, r, e, mu, dt, normal="hertz", **extra):
             "output": {"every": 1, "energy": True}}
 
 
-def test1(mat):
-    name = f"test1_{mat}"
-    r, v = 0.010, 10.0
+def head_on_pair(name, desc, mat, r, v, e, mu):
+    """Two equal spheres of `mat` closing head-on along z at v each, a gap of 2 % of the
+    Hertz contact time apart; the run lasts until 1.6 contact times after the touch."""
     e_, nu, rho = MATERIALS[mat]
     m = mass(r, rho)
     es = e_star(mat, MATERIALS[mat])
     tc = hertz_tc(m / 2, r / 2, es, 2 * v)
     dt = tc / STEPS_PER_CONTACT
     gap = 0.02 * tc * 2 * v
-    base = {"name": name, "description": f"Chung & Ooi test 1: two {mat} spheres (R = 10 mm), 10 m/s each, head-on, "
-                                         "elastic (e = 1), Hertz",
+    return {"name": name, "description": desc,
             "time": {"dt": r17(dt), "duration": r17(gap / (2 * v) + 1.6 * tc)},
-            "materials": material_block(mat), "contact": contact("hertz", 1.0, 0.35),
+            "materials": material_block(mat), "contact": contact("hertz", e, mu),
             "particles": [{"id": 1, "material": mat, "radius": r, "position": [0.0, 0.0, r17(r + gap / 2)],
                            "velocity": [0.0, 0.0, -v], "angular_velocity": [0.0, 0.0, 0.0]},
                           {"id": 2, "material": mat, "radius": r, "position": [0.0, 0.0, r17(-r - gap / 2)],
                            "velocity": [0.0, 0.0, v], "angular_velocity": [0.0, 0.0, 0.0]}],
             "output": {"every": 1, "energy": True}}
+
+
+def test1(mat):
+    name = f"test1_{mat}"
+    r, v = 0.010, 10.0
+    base = head_on_pair(name, f"Chung & Ooi test 1: two {mat} spheres (R = 10 mm), 10 m/s each, head-on, "
+                              "elastic (e = 1), Hertz", mat, r, v, 1.0, 0.35)
     paper = []
     if mat == "glass":
         paper = [{"file": "data/test1_normal_force_vs_overlap.csv", "series": "Chung-Ooi figure curve glass",
@@ -299,21 +305,8 @@ def test6(mat):
 def test7(mat):
     name = f"test7_{mat}"
     r, v, e, mu = 0.10, 0.2, 0.5, 0.4
-    e_, nu, rho = MATERIALS[mat]
-    m = mass(r, rho)
-    es = e_star(mat, MATERIALS[mat])
-    tc = hertz_tc(m / 2, r / 2, es, 2 * v)
-    dt = tc / STEPS_PER_CONTACT
-    gap = 0.02 * tc * 2 * v
-    base = {"name": name, "description": f"Chung & Ooi test 7: two {mat.replace('_', ' ')} spheres (R = 0.1 m), "
-                                         "0.2 m/s each, head-on, equal and opposite spins, e = 0.5, mu = 0.4",
-            "time": {"dt": r17(dt), "duration": r17(gap / (2 * v) + 1.6 * tc)},
-            "materials": material_block(mat), "contact": contact("hertz", e, mu),
-            "particles": [{"id": 1, "material": mat, "radius": r, "position": [0.0, 0.0, r17(r + gap / 2)],
-                           "velocity": [0.0, 0.0, -v], "angular_velocity": [0.0, 0.0, 0.0]},
-                          {"id": 2, "material": mat, "radius": r, "position": [0.0, 0.0, r17(-r - gap / 2)],
-                           "velocity": [0.0, 0.0, v], "angular_velocity": [0.0, 0.0, 0.0]}],
-            "output": {"every": 1, "energy": True}}
+    base = head_on_pair(name, f"Chung & Ooi test 7: two {mat.replace('_', ' ')} spheres (R = 0.1 m), "
+                              "0.2 m/s each, head-on, equal and opposite spins, e = 0.5, mu = 0.4", mat, r, v, e, mu)
     points = []
     for a in ANGLES:
         w0 = v * math.tan(math.radians(a)) / r  # = 2 tan(theta)

@@ -2,7 +2,6 @@
 --resume reads, and a reference run that hangs, crashes or is the wrong version
 (reference/code_runner.py, with fake binaries: no reference code is run)."""
 import argparse
-import json
 import os
 import tempfile
 import time
@@ -16,7 +15,7 @@ from harness.commands.study import PROGRESS_FILE, Study
 from harness.core import atomic
 from harness.core.errors import HarnessError
 from reference import code_runner
-from reference.tests.fakes import fake_binary
+from reference.tests.fakes import fake_binary, restore_environment, saved_environment
 
 
 
@@ -65,7 +64,7 @@ class Atomic(unittest.TestCase):
 class StudyArguments(unittest.TestCase):
     def test_resume_and_timeout_reach_the_study(self):
         with tempfile.TemporaryDirectory() as d:
-            saved = os.environ.get(code_runner.TIMEOUT_ENV)
+            saved = saved_environment(code_runner.TIMEOUT_ENV)
             try:
                 args = argparse.Namespace(codes="native", models="proposed", out=Path(d), resume=False, timeout=42.0,
                                           points=10)
@@ -80,25 +79,18 @@ class StudyArguments(unittest.TestCase):
                 with self.assertRaises(HarnessError):
                     Study.from_args(args, Path(d))
             finally:
-                if saved is None:
-                    os.environ.pop(code_runner.TIMEOUT_ENV, None)
-                else:
-                    os.environ[code_runner.TIMEOUT_ENV] = saved
+                restore_environment(saved)
 
 
 class ReferenceBinaries(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
-        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN", code_runner.TIMEOUT_ENV)}
+        self.saved = saved_environment("LIGGGHTS_BIN", "LAMMPS_BIN", code_runner.TIMEOUT_ENV)
         self.run_dir = Path(self.tmp.name) / "run"
         self.run_dir.mkdir()
 
     def tearDown(self):
-        for k, v in self.saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
+        restore_environment(self.saved)
         self.tmp.cleanup()
 
     def test_hang_is_stopped_with_the_log_tail(self):

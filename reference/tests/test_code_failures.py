@@ -9,7 +9,7 @@ from pathlib import Path
 from harness.core import paths
 from harness.core.errors import HarnessError
 from reference import code_runner, run_reference
-from reference.tests.fakes import fake_binary
+from reference.tests.fakes import fake_binary, restore_environment, saved_environment
 
 CASE = paths.CASES / "oblique_binary_45.yaml"
 
@@ -19,16 +19,12 @@ class CodeFailures(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.out = Path(self.tmp.name) / "out"
-        self.saved = {k: os.environ.get(k) for k in ("LIGGGHTS_BIN", "LAMMPS_BIN", "DEMV_LIGGGHTS_PLUGIN",
-                                                     code_runner.TIMEOUT_ENV, code_runner.CACHE_ENV)}
+        self.saved = saved_environment("LIGGGHTS_BIN", "LAMMPS_BIN", "DEMV_LIGGGHTS_PLUGIN",
+                                                     code_runner.TIMEOUT_ENV, code_runner.CACHE_ENV)
         os.environ.pop(code_runner.CACHE_ENV, None)  # the fakes must run, not be read from a cache
 
     def tearDown(self):
-        for k, v in self.saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
+        restore_environment(self.saved)
         self.tmp.cleanup()
 
     def test_missing_binary_names_it(self):
