@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from harness.analysis.observables import first_episode_extremes
 from harness.core.runs import Run
 
 #: the table's measured columns, in order
@@ -71,12 +72,10 @@ def measure(run: Run):
                vct_after=vct1, w_after=-w1, restitution_measured=_ratio(vn1, vn0))
     episodes = run.summary.get("contacts") or []
     out["contact_episodes"] = float(run.summary.get("contact_episodes", len(episodes)))
-    if episodes:
-        e = episodes[0]
-        out["max_overlap"] = float(e["max_overlap"])
-        out["max_normal_force"] = float(e["max_normal_force"])
-        if e.get("end_time") is not None:
-            out["contact_time"] = float(e["end_time"]) - float(e["start_time"])
+    first = first_episode_extremes(run)
+    out["max_overlap"] = first.get("max_overlap", math.nan)
+    out["max_normal_force"] = first.get("max_normal_force", math.nan)
+    out["contact_time"] = first.get("contact_duration", math.nan)
     out["overlap_um"] = out["max_overlap"] * 1e6
     out["normal_force_kN"] = out["max_normal_force"] * 1e-3
     out["max_normal_force_N"] = out["max_normal_force"]

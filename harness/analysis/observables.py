@@ -35,16 +35,23 @@ def _wall_normal(run: Run, index):
     return n / np.linalg.norm(n)
 
 
+def first_episode_extremes(run: Run):
+    """max_overlap, max_normal_force and (when it ended) contact_duration of the run's first
+    contact episode (summary.json); {} when it has none."""
+    episodes = run.summary.get("contacts") or []
+    if not episodes:
+        return {}
+    e = episodes[0]
+    out = {"max_overlap": float(e["max_overlap"]), "max_normal_force": float(e["max_normal_force"])}
+    if e.get("end_time") is not None:
+        out["contact_duration"] = float(e["end_time"]) - float(e["start_time"])
+    return out
+
+
 def impact_observables(run: Run):
     """Observables of the first contact episode; {} when the run has none."""
     episodes = run.summary.get("contacts") or []
-    out = {}
-    if episodes:
-        e = episodes[0]
-        out["max_overlap"] = float(e["max_overlap"])
-        out["max_normal_force"] = float(e["max_normal_force"])
-        if e.get("end_time") is not None:
-            out["contact_duration"] = float(e["end_time"]) - float(e["start_time"])
+    out = first_episode_extremes(run)
     ids = run.particle_ids
     if len(episodes) != 1 or (len(ids) > 2):
         return out

@@ -27,9 +27,19 @@ def build_parser():
     return parser
 
 
+def check_case_paths(args):
+    """Every case file named on the command line exists (a HarnessError naming the first that does not)."""
+    for name in ("case", "cases"):
+        value = getattr(args, name, None)
+        for path in value if isinstance(value, list) else [value] if value is not None else []:
+            if not path.is_file():
+                raise HarnessError(f"{path}: no such case file")
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
+        check_case_paths(args)
         return args.func(args)
     except HarnessError as e:
         print(f"harness: {e}", file=sys.stderr)

@@ -1,10 +1,12 @@
 """Every harness sub-command has a description and every argument a help text; `demv COMMAND --help`
 answers for every command (and does not take --help for a file name)."""
 import argparse
+import contextlib
+import io
 import subprocess
 import unittest
 
-from harness.commands.cli import build_parser
+from harness.commands.cli import build_parser, main
 from harness.core import paths
 
 
@@ -20,6 +22,19 @@ class HarnessHelp(unittest.TestCase):
                     if isinstance(a, argparse._HelpAction):
                         continue
                     self.assertTrue((a.help or "").strip(), f"harness {name}: argument {a.dest} has no help")
+
+
+class MissingCaseFile(unittest.TestCase):
+    def test_every_command_names_a_missing_case_file(self):
+        missing = "/nonexistent/dir/no_case.yaml"
+        for argv in (["verify", missing], ["run", missing, "--out", "/tmp/unused"], ["compare", missing, "--out", "/tmp/u"],
+                     ["replicas", missing], ["baseline", "--update", missing], ["report", missing], ["list-tests", missing]):
+            with self.subTest(argv=argv):
+                err = io.StringIO()
+                with contextlib.redirect_stderr(err):
+                    code = main(argv)
+                self.assertEqual(code, 1)
+                self.assertIn(f"{missing}: no such case file", err.getvalue())
 
 
 class DemvHelp(unittest.TestCase):
