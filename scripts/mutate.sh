@@ -26,10 +26,11 @@ cmake --build "$work/build" -j"$(nproc)" > "$root/build.log" 2>&1 || { tail -20 
 export DEMV_BUILD_DIR="$work/build" DEMV_REFERENCE_CACHE="$root/reference-cache"
 
 # the gates, cheapest first; prints the first that fails (empty: the mutant survives)
-#   oracles  : C++ unit tests; `harness verify --no-baseline` on every case (its
-#              analytical oracles and the cross-code replicas, liggghts:proposed
-#              included); the plugin against native proposed and its own ledger
-#              (label liggghts-plugin); the Chung & Ooi theory (benchmark-published)
+#   oracles  : `harness verify --no-baseline` on every case (its analytical oracles
+#              and the cross-code replicas, liggghts:proposed included), with demv
+#              and the plugin alone rebuilt; then the C++ tests are built and the
+#              C++ unit tests run; the plugin against native proposed and its own
+#              ledger (label liggghts-plugin); the Chung & Ooi theory (benchmark-published)
 #   baselines: `harness verify` with the stored baselines on every case
 ctest_gate() {  # LABEL [EXCLUDE]: the first failing test of the label, if any
   local label=$1 exclude=${2:-}
@@ -49,8 +50,9 @@ verify_gate() {  # --no-baseline or nothing
 first_failure() {
   local mode=$1 by=""  # oracles | baselines
   if [ "$mode" = oracles ]; then
-    by=$(ctest_gate unit '^python\.'); [ -n "$by" ] && { echo "$by"; return; }
     by=$(verify_gate --no-baseline); [ -n "$by" ] && { echo "$by"; return; }
+    cmake --build "$work/build" -j"$(nproc)" > "$root/build.log" 2>&1 || { echo "C++ tests do not compile"; return; }
+    by=$(ctest_gate unit '^python\.'); [ -n "$by" ] && { echo "$by"; return; }
     if [ -f "$work/build/lib/libdemv_liggghts.so" ]; then
       by=$(ctest_gate liggghts-plugin); [ -n "$by" ] && { echo "$by"; return; }
     fi
@@ -59,6 +61,9 @@ first_failure() {
     verify_gate
   fi
 }
+# what the verify gate runs: demv, and the plugin when it is built
+engine_targets=(demv)
+[ -f "$work/build/lib/libdemv_liggghts.so" ] && engine_targets+=(demv_liggghts)
 
 echo "id,killed_without_baselines_by,killed_with_baselines_by" > "$root/mutants.csv"
 printf "%-30s %-42s %-42s %s\n" "mutant" "killed by (oracles only)" "killed by (with baselines)" "time"
@@ -74,7 +79,7 @@ while IFS='|' read -r id file script what; do
     printf "%-30s %s\n" "$id" "NOT APPLIED: the pattern no longer matches $file"
     continue
   fi
-  if ! cmake --build "$work/build" -j"$(nproc)" > "$root/build.log" 2>&1; then
+  if ! cmake --build "$work/build" -j"$(nproc)" --target "${engine_targets[@]}" > "$root/build.log" 2>&1; then
     by_o="does not compile"; by_b="does not compile"
   else
     by_o=$(first_failure oracles)

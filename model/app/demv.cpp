@@ -131,12 +131,12 @@ int cmd_run(const std::vector<std::string>& args) {
   CaseArguments a;
   if (const std::string why = parse_case_arguments(args, true, a); !why.empty()) return usage_error("run: " + why);
   const std::string& out = a.out;
-  const Case c = load_case(a.file, a.overrides);
+  Case c = load_case(a.file, a.overrides);
   const fs::path dir = out.empty() ? fs::path("runs") / c.name : fs::path(out);
   const CaseRun r = run_case(c, dir, a.threads);
   std::printf("%s: %s, %ld steps of %.6g s, %zu contact episode(s), %.3f s -> %s\n", c.name.c_str(),
               std::string(tangential_name(c.contact.model.tangential)).c_str(), c.steps, c.dt,
-              r.result.episodes.size(), r.wall_seconds, dir.string().c_str());
+              r.result.episode_count, r.wall_seconds, dir.string().c_str());
   if (r.result.ledger) {
     const double e0 = r.energy.e0;
     std::printf("  E0 = %.6g J, max|residual|/E0 = %.3e, lost_at_separation/E0 = %.3e\n", e0,
@@ -209,11 +209,11 @@ int cmd_suite(const std::vector<std::string>& args) {
   for (const std::string& file : files) {
     for (std::string_view model : kTangentialNames) {
       try {
-        const Case c = load_case(file, {"contact.tangential=" + std::string(model)});
+        Case c = load_case(file, {"contact.tangential=" + std::string(model)});
         const CaseRun r = run_case(c, fs::path(out) / c.name / std::string(model));
         const double e0 = std::fabs(r.energy.e0);
         std::printf("%-34s %-30s %8ld %8zu %12.5e %14.3e %14.3e %9.3f\n", c.name.c_str(), std::string(model).c_str(),
-                    c.steps, r.result.episodes.size(), r.energy.e0, r.energy.max_abs_residual / e0,
+                    c.steps, r.result.episode_count, r.energy.e0, r.energy.max_abs_residual / e0,
                     r.result.final_ledger.lost_at_separation / e0, r.wall_seconds);
       } catch (const std::exception& e) {
         ++failures;

@@ -7,8 +7,9 @@
 
 namespace demv {
 
-CaseRun run_case(const Case& c, const std::filesystem::path& out_dir, int threads) {
+CaseRun run_case(Case& c, const std::filesystem::path& out_dir, int threads) {
   Scene scene = make_scene(c);
+  std::vector<CaseParticle>().swap(c.particles);
   RunWriter writer(out_dir, c.output_every, c.output_energy, c.output_contacts, c.output_trajectory);
   if (c.output_final) writer.keep_final(c.steps);
   scene.threads = threads;

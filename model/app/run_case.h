@@ -16,6 +16,8 @@ struct CaseRun {
 };
 
 /// threads: OpenMP threads of the stepper (>= 1); the results do not depend on it.
-CaseRun run_case(const Case& c, const std::filesystem::path& out_dir, int threads = 1);
+/// The case's particle list is emptied once the scene holds the particles (at
+/// 100,000 particles it is the largest part of the case; nothing after reads it).
+CaseRun run_case(Case& c, const std::filesystem::path& out_dir, int threads = 1);
 
 }  // namespace demv

@@ -210,11 +210,10 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
   j.key("wall_seconds");
   j.number(wall_seconds);
   j.key("contact_episodes");
-  j.integer(static_cast<long>(result.episodes.size()));
+  j.integer(static_cast<long>(result.episode_count));
   j.key("contacts");
   j.begin_array();
-  const std::size_t listed = std::min(result.episodes.size(), kMaxListedEpisodes);
-  for (const ContactEpisode& e : std::span<const ContactEpisode>(result.episodes.data(), listed)) {
+  for (const ContactEpisode& e : result.episodes) {
     j.begin_object();
     j.key("i");
     j.integer(e.i);

@@ -65,11 +65,6 @@ class RunWriter : public StepObserver {
 /// Directory name of a run's temporary file.
 std::filesystem::path temporary_name(const std::filesystem::path& final_path);
 
-/// summary.json lists the first this many contact episodes (`contacts`, in order of
-/// first touch) and counts them all (`contact_episodes`): a bed of 10^5 spheres
-/// would otherwise write a summary of tens of megabytes.
-inline constexpr std::size_t kMaxListedEpisodes = 10000;
-
 /// Residual above which a run is warned about, as a fraction of |E0|.
 inline constexpr double kResidualWarningFraction = 0.1;
 

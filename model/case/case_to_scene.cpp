@@ -65,6 +65,7 @@ Scene make_scene(const Case& c) {
   s.material_count = static_cast<int>(c.materials.size());
   for (const CaseMaterial& a : c.materials)
     for (const CaseMaterial& b : c.materials) s.pair_parameters.push_back(pair_parameters(c, a.material, b.material));
+  s.particles.reserve(c.particles.size());
   for (const CaseParticle& cp : c.particles) {
     Particle p;
     p.id = cp.id;

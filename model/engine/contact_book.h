@@ -102,6 +102,13 @@ class ContactBook {
 
   /// Opens the record of contact (i, j) at its first touch and returns its
   /// slot (not thread-safe: it may grow the storage and the episode list).
+  /// Room for n records at once without growing by doubling (n: the candidate
+  /// contacts, at least as many as can touch together).
+  void reserve(std::size_t n) {
+    records_.reserve(n);
+    seen_.reserve(n);
+  }
+
   std::int32_t open(std::size_t i, long j, double time, bool update_history) {
     std::int32_t slot;
     if (!free_.empty()) {
@@ -126,8 +133,8 @@ class ContactBook {
       const double before = overlap_at(i, j, 1.0);
       if (before <= 0.0) e.start_time = crossing_time(time, before, overlap_at(i, j, 0.0));
     }
-    rec.episode = episodes_.size();
-    episodes_.push_back(e);
+    rec.episode = episode_count_++;
+    if (rec.episode < kMaxKeptEpisodes) episodes_.push_back(e);
     open_.push_back(slot);
     return slot;
   }
@@ -193,9 +200,11 @@ class ContactBook {
       (void)vt;
       (void)update_history;
     }
-    ContactEpisode& e = episodes_[rec.episode];
-    e.max_overlap = std::max(e.max_overlap, frame.overlap);
-    e.max_normal_force = std::max(e.max_normal_force, nr.f_total);
+    if (rec.episode < episodes_.size()) {
+      ContactEpisode& e = episodes_[rec.episode];
+      e.max_overlap = std::max(e.max_overlap, frame.overlap);
+      e.max_normal_force = std::max(e.max_normal_force, nr.f_total);
+    }
     return inc;
   }
 
@@ -263,7 +272,8 @@ class ContactBook {
         ledger_.diss_normal += 0.5 * s_.dt * rec.ls.pending.power_normal;
         ledger_.diss_tangential += 0.5 * s_.dt * rec.ls.pending.power_tangential;
       }
-      episodes_[rec.episode].end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
+      if (rec.episode < episodes_.size())
+        episodes_[rec.episode].end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
       rec.open = false;
       free_.push_back(slot);
       if (!keyed_.empty()) keyed_.erase(key(i, j));
@@ -333,9 +343,11 @@ class ContactBook {
     observer.on_step(view);
   }
 
-  RunResult result() const {
+  /// The run's result; the episodes move into it (the book is done).
+  RunResult result() {
     RunResult r;
-    r.episodes = episodes_;
+    r.episodes = std::move(episodes_);
+    r.episode_count = episode_count_;
     r.ledger = kUseLedger;
     r.features = F;
     if constexpr (kUseLedger) r.final_ledger = ledger_;
@@ -390,7 +402,8 @@ class ContactBook {
   std::vector<std::int32_t> open_;                         // slots of the open records, in order of first touch
   std::unordered_map<std::uint64_t, std::int32_t> keyed_;  // (i, j) -> slot, for `touch` only
   std::vector<ContactSample> samples_;
-  std::vector<ContactEpisode> episodes_;
+  std::vector<ContactEpisode> episodes_;  // the first kMaxKeptEpisodes (observer.h)
+  std::size_t episode_count_ = 0;
   EnergyLedger ledger_;
   double pe_normal_pass_ = 0.0;
   double pe_tangential_pass_ = 0.0;

@@ -109,11 +109,20 @@ class NeighborList {
       if (dom.periodic[d]) return ((c % cells_along[d]) + cells_along[d]) % cells_along[d];
       return c < 0 || c > kMaxCell ? -1 : c;
     };
-    cells_.clear();
+    // the particles by cell (then by index): each cell a range of `by_cell`, found by its key
     std::vector<std::array<std::int64_t, 3>> cell_of(ps.size());
+    std::vector<std::pair<std::int64_t, std::size_t>> by_cell(ps.size());
     for (std::size_t i = 0; i < ps.size(); ++i) {
       for (int d = 0; d < 3; ++d) cell_of[i][d] = cell_index(ps[i].x[d], d);
-      cells_[cell_key(cell_of[i][0], cell_of[i][1], cell_of[i][2])].push_back(i);
+      by_cell[i] = {cell_key(cell_of[i][0], cell_of[i][1], cell_of[i][2]), i};
+    }
+    std::sort(by_cell.begin(), by_cell.end());
+    std::unordered_map<std::int64_t, std::pair<std::size_t, std::size_t>> cells;  // key -> [begin, end) of by_cell
+    for (std::size_t b = 0; b < by_cell.size();) {
+      std::size_t e = b + 1;
+      while (e < by_cell.size() && by_cell[e].first == by_cell[b].first) ++e;
+      cells.emplace(by_cell[b].first, std::make_pair(b, e));
+      b = e;
     }
     pairs_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -123,9 +132,10 @@ class NeighborList {
             const std::int64_t cx = wrap_cell(cell_of[i][0] + dx, 0), cy = wrap_cell(cell_of[i][1] + dy, 1),
                                cz = wrap_cell(cell_of[i][2] + dz, 2);
             if (cx < 0 || cy < 0 || cz < 0) continue;
-            const auto it = cells_.find(cell_key(cx, cy, cz));
-            if (it == cells_.end()) continue;
-            for (const std::size_t j : it->second) {
+            const auto it = cells.find(cell_key(cx, cy, cz));
+            if (it == cells.end()) continue;
+            for (std::size_t e = it->second.first; e < it->second.second; ++e) {
+              const std::size_t j = by_cell[e].second;
               if (j <= i) continue;
               const double reach = ps[i].radius + ps[j].radius + skin_;
               if (dom.nearest(ps[i].x - ps[j].x).squaredNorm() < reach * reach) pairs_.emplace_back(i, j);
@@ -144,7 +154,6 @@ class NeighborList {
   bool built_ = false;
   long builds_ = 0;
   std::vector<Vec3> x_built_;
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
   std::vector<std::pair<std::size_t, std::size_t>> wall_pairs_;
 };

@@ -65,8 +65,14 @@ struct RunPerformance {
   double ke_rot_final = 0.0;    // rotational, J
 };
 
+/// The first this many contact episodes (in order of first touch) are kept with
+/// their extremes; all are counted. summary.json lists them (run_writer.cpp): a
+/// bed of 10^5 spheres would otherwise keep, and write, a record per episode.
+inline constexpr std::size_t kMaxKeptEpisodes = 10000;
+
 struct RunResult {
-  std::vector<ContactEpisode> episodes;
+  std::vector<ContactEpisode> episodes;  // the first kMaxKeptEpisodes
+  std::size_t episode_count = 0;         // all of them
   EnergyLedger final_ledger;
   bool ledger = false;
   unsigned features = 0;

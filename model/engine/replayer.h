@@ -119,7 +119,7 @@ class Replayer {
     book_.publish(observer, k);
   }
 
-  RunResult result() const { return book_.result(); }
+  RunResult result() { return book_.result(); }
   const ReplayChecks& checks() const { return checks_; }
 
  private:

@@ -308,6 +308,7 @@ class Stepper {
         candidates_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), find(i, j)});
       }
     }
+    book_.reserve(candidates_.size());
     state_.assign(candidates_.size(), kApart);
     outcome_.resize(candidates_.size());
     incidence_start_.assign(s_.particles.size() + 1, 0);
