@@ -100,14 +100,15 @@ class ContactBook {
   }
   Record& at(std::int32_t slot) { return records_[static_cast<std::size_t>(slot)]; }
 
-  /// Opens the record of contact (i, j) at its first touch and returns its
-  /// slot (not thread-safe: it may grow the storage and the episode list).
   /// Room for n records at once without growing by doubling (n: the candidate
   /// contacts, at least as many as can touch together).
   void reserve(std::size_t n) {
     records_.reserve(n);
     seen_.reserve(n);
   }
+
+  /// Opens the record of contact (i, j) at its first touch and returns its
+  /// slot (not thread-safe: it may grow the storage and the episode list).
 
   std::int32_t open(std::size_t i, long j, double time, bool update_history) {
     std::int32_t slot;

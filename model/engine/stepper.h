@@ -24,7 +24,11 @@
 //   3. each particle sums its contacts' forces and torques in parallel, in
 //      candidate order (pairs by (i, j), then walls): the order of a serial loop
 //      over the contacts that adds each force to i and subtracts it from j.
-// No floating-point sum depends on how the work is split among threads.
+// No floating-point sum depends on how the work is split among threads. One
+// thread makes a single pass instead (evaluate_serially): each contact in
+// candidate order is opened if new, evaluated, booked and added to its two
+// particles at once, which are the same operations in the same order, without
+// the per-candidate outcomes and the incidence lists of the phases above.
 //
 // Template parameters: the tangential model T (its history size and arms) and
 // the feature set F (features.h); what F leaves out is not compiled.
@@ -202,8 +206,67 @@ class Stepper {
   void compute_forces(bool update_history, double time, bool want_samples) {
     book_.begin_pass();
     if (neighbors_.update(s_)) attach_candidates();
-    const auto nc = static_cast<std::ptrdiff_t>(candidates_.size());
     if (want_samples) samples_.resize(candidates_.size());
+    if (threads_ == 1) {
+      evaluate_serially(update_history, time, want_samples);
+    } else {
+      evaluate_in_parallel(update_history, time, want_samples);
+    }
+  }
+
+  /// Contact o's share of the sums of particle i (+force) and of particle j
+  /// (-force), the torques with their own arms; the order of the sums is the caller's.
+  static void add_to_i(Vec3& f, Vec3& t, const Outcome& o) {
+    f += o.force;
+    if constexpr (kUseRotation) t -= o.torque_i;
+  }
+  static void add_to_j(Vec3& f, Vec3& t, const Outcome& o) {
+    f -= o.force;
+    if constexpr (kUseRotation) t -= o.torque_j;
+  }
+  void add_gravity(Vec3& f, const Particle& p) const {
+    if constexpr (kUseGravity) f += p.mass * s_.gravity;
+  }
+
+  /// One thread: one pass over the candidates in their order, each contact
+  /// opened, evaluated, booked and added to its particles at once. The same
+  /// operations in the same order as evaluate_in_parallel: each particle's sum
+  /// starts at zero and takes its contacts in candidate order, then gravity.
+  void evaluate_serially(bool update_history, double time, bool want_samples) {
+    auto& ps = s_.particles;
+    for (Particle& p : ps) {
+      p.f.setZero();
+      p.t.setZero();
+    }
+    long pairs = 0, walls = 0;
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      Candidate& c = candidates_[k];
+      ContactFrame frame;
+      if (!frame_unless_apart(c, frame) || !(frame.overlap > 0.0)) continue;
+      if (!book_.holds(c.slot, c.i, c.j)) c.slot = book_.open(c.i, c.j, time, update_history);
+      ++(c.j < 0 ? walls : pairs);
+      book_.mark(c.slot, frame.overlap);
+      Outcome o;
+      interact(c, frame, book_.at(c.slot), update_history, o, want_samples ? &samples_[k] : nullptr);
+      if constexpr (kUseLedger) book_.add(o.ledger);
+      if (want_samples) book_.add_sample(samples_[k]);
+      Particle& pi = ps[c.i];
+      add_to_i(pi.f, pi.t, o);
+      if (c.j >= 0) {
+        Particle& pj = ps[static_cast<std::size_t>(c.j)];
+        add_to_j(pj.f, pj.t, o);
+      }
+    }
+    pair_contacts_ = pairs;
+    wall_contacts_ = walls;
+    book_.end_broken(time);
+    if constexpr (kUseGravity)
+      for (Particle& p : ps) add_gravity(p.f, p);
+  }
+
+  /// Several threads: the three phases of the file's head.
+  void evaluate_in_parallel(bool update_history, double time, bool want_samples) {
+    const auto nc = static_cast<std::ptrdiff_t>(candidates_.size());
 
     // 1. every candidate whose record is open, in parallel; new contacts noted
     long pairs = 0, walls = 0;
@@ -273,17 +336,14 @@ class Stepper {
         const std::uint32_t code = incidence_[e];
         const std::size_t k = code >> 1;
         if (state_[k] != kTouching) continue;
-        const Outcome& o = outcome_[k];
         if ((code & 1u) == 0u) {
-          f += o.force;
-          if constexpr (kUseRotation) t -= o.torque_i;
+          add_to_i(f, t, outcome_[k]);
         } else {
-          f -= o.force;
-          if constexpr (kUseRotation) t -= o.torque_j;
+          add_to_j(f, t, outcome_[k]);
         }
       }
       Particle& pp = ps[static_cast<std::size_t>(p)];
-      if constexpr (kUseGravity) f += pp.mass * s_.gravity;
+      add_gravity(f, pp);
       pp.f = f;
       pp.t = t;
     }
@@ -309,6 +369,7 @@ class Stepper {
       }
     }
     book_.reserve(candidates_.size());
+    if (threads_ == 1) return;  // evaluate_serially needs no more
     state_.assign(candidates_.size(), kApart);
     outcome_.resize(candidates_.size());
     incidence_start_.assign(s_.particles.size() + 1, 0);
