@@ -6,7 +6,7 @@
 # baselines. A mutant is killed by the first gate that fails; ctest stops at
 # its first failing test. Prints a table and the score,
 # and writes it to $DEMV_MUTANT_DIR/mutants.csv.
-#   bash scripts/mutate.sh [ID ...]        (default: every mutant)
+#   bash scripts/mutate.sh [ID ...]        (default: every mutant; IDs run in the order given)
 # Minutes per mutant: a kernel header rebuilds the engine's instantiations.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -14,10 +14,18 @@ repo=$(pwd)
 root=${DEMV_MUTANT_DIR:-/tmp/demv-mutants}
 work="$root/work"
 mkdir -p "$root"
-git worktree remove --force "$work" >/dev/null 2>&1 || rm -rf "$work"
-git worktree prune
-git worktree add --detach "$work" HEAD >/dev/null || { echo "mutate: cannot create the scratch worktree" >&2; exit 2; }
-trap 'cd "$repo"; git worktree remove --force "$work" >/dev/null 2>&1; git worktree prune' EXIT
+rev=$(git rev-parse HEAD)
+# the scratch worktree stays between runs (an interrupted run resumes with an incremental build);
+# `git worktree remove --force $work` removes it
+if git -C "$work" rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  git -C "$work" reset --quiet --hard && git -C "$work" checkout --quiet --detach "$rev" \
+    || { echo "mutate: cannot bring $work to $rev" >&2; exit 2; }
+else
+  rm -rf "$work"
+  git worktree prune
+  git worktree add --detach "$work" "$rev" >/dev/null || { echo "mutate: cannot create the scratch worktree" >&2; exit 2; }
+fi
+trap 'git -C "$work" reset --quiet --hard' EXIT  # no mutant left behind
 # -O1: a mutant rebuilds most of the code, in about two thirds of the time of -O3; no benchmarks
 cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -DNDEBUG" \
   -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON -DDEMV_CASE_TESTS=OFF > "$root/configure.log" 2>&1 \
@@ -40,12 +48,19 @@ ctest_gate() {  # LABEL [EXCLUDE]: the first failing test of the label, if any
     echo "$label $(grep -m1 -E '^[[:space:]]+[0-9]+ - .*\((Failed|SEGFAULT|Timeout|Exception|Subprocess aborted)\)' "$root/ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/')"
   fi
 }
-verify_gate() {  # --no-baseline or nothing
+verify_one() {  # CASE FLAG: one case; its name into verify.failed when it fails (xargs then starts no more)
+  [ -s "$root/verify.failed" ] && return 0
+  (cd "$work" && "$work/build/bin/harness" verify "$1" $2 > "$root/verify.$(basename "$1" .yaml).log" 2>&1) \
+    || { basename "$1" .yaml >> "$root/verify.failed"; return 255; }
+}
+export -f verify_one
+export root work
+verify_gate() {  # --no-baseline or nothing: the cases, as many at a time as there are cores
   local flag=${1:-}
-  for c in "$work"/cases/*.yaml; do
-    (cd "$work" && "$work/build/bin/harness" verify "$c" $flag > "$root/verify.log" 2>&1) \
-      || { echo "verify $(basename "$c" .yaml)$([ -n "$flag" ] && echo " (oracles)")"; return; }
-  done
+  rm -f "$root"/verify.*
+  printf '%s\n' "$work"/cases/*.yaml | xargs -P"$(nproc)" -I{} bash -c 'verify_one "$1" "$2"' _ {} "$flag" 2>/dev/null
+  [ -s "$root/verify.failed" ] && echo "verify $(head -1 "$root/verify.failed")$([ -n "$flag" ] && echo " (oracles)")"
+  return 0
 }
 first_failure() {
   local mode=$1 by=""  # oracles | baselines
@@ -68,9 +83,18 @@ engine_targets=(demv)
 echo "id,killed_without_baselines_by,killed_with_baselines_by" > "$root/mutants.csv"
 printf "%-30s %-42s %-42s %s\n" "mutant" "killed by (oracles only)" "killed by (with baselines)" "time"
 total=0; killed_o=0; killed_b=0
-while IFS='|' read -r id file script what; do
-  case "$id" in ''|'#'*) continue ;; esac
-  if [ $# -gt 0 ] && ! printf '%s\n' "$@" | grep -qx "$id"; then continue; fi
+# the mutants to run: the IDs given, in their order, or every one of the list
+if [ $# -gt 0 ]; then
+  lines=()
+  for want in "$@"; do
+    line=$(grep -m1 "^$want|" "$repo/scripts/mutants.txt") || { echo "mutate: no mutant $want in scripts/mutants.txt" >&2; exit 2; }
+    lines+=("$line")
+  done
+else
+  mapfile -t lines < <(grep -v -E '^(#|$)' "$repo/scripts/mutants.txt")
+fi
+for line in "${lines[@]}"; do
+  IFS='|' read -r id file script what <<< "$line"
   total=$((total + 1))
   t_mutant=$(date +%s)
   cp "$work/$file" "$root/original"
@@ -91,5 +115,5 @@ while IFS='|' read -r id file script what; do
   [ -n "$by_b" ] && killed_b=$((killed_b + 1))
   printf "%-30s %-42s %-42s %ss\n" "$id" "${by_o:-SURVIVES}" "${by_b:-SURVIVES}" "$(( $(date +%s) - t_mutant ))"
   echo "$id,${by_o:-survives},${by_b:-survives}" >> "$root/mutants.csv"
-done < "$repo/scripts/mutants.txt"
+done
 echo "score: $killed_o of $total killed by the oracles alone, $killed_b of $total with the baselines"
