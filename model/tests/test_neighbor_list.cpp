@@ -50,6 +50,25 @@ TEST(NeighborList, CandidatesAreExactlyThePairsWithinReach) {
   EXPECT_EQ(list.wall_pairs().size(), walls);
 }
 
+// Two equal spheres 2R + 0.9 skin apart along x, placed so that cells of edge 2R
+// alone (without the skin) would put them two cells apart: within reach, so a
+// candidate (the cells must be 2R + skin wide, or the pair is missed).
+TEST(NeighborList, PairWithinTheSkinAcrossACellIsACandidate) {
+  const double r = 1e-3, skin = 1e-4;
+  Scene s;
+  for (const double x : {1.99e-3, 1.99e-3 + 2.0 * r + 0.9 * skin}) {
+    Particle p;
+    p.id = static_cast<int>(s.particles.size());
+    p.radius = r;
+    p.x = Vec3(x, 0.0, 0.0);
+    s.particles.push_back(p);
+  }
+  NeighborList list(skin);
+  ASSERT_TRUE(list.update(s));
+  ASSERT_EQ(list.pairs().size(), 1u);
+  EXPECT_EQ(list.pairs().front(), std::make_pair(std::size_t{0}, std::size_t{1}));
+}
+
 TEST(NeighborList, RebuildsOnlyBeyondHalfTheSkin) {
   const double skin = 1e-4;
   Scene s = random_scene(3, 50);
