@@ -100,6 +100,11 @@ class ContactBook {
   }
   Record& at(std::int32_t slot) { return records_[static_cast<std::size_t>(slot)]; }
 
+  /// The record's episode when it is among the first kMaxKeptEpisodes, else null.
+  ContactEpisode* kept_episode(const Record& rec) {
+    return rec.episode < episodes_.size() ? &episodes_[rec.episode] : nullptr;
+  }
+
   /// Room for n records at once without growing by doubling (n: the candidate
   /// contacts, at least as many as can touch together).
   void reserve(std::size_t n) {
@@ -201,10 +206,9 @@ class ContactBook {
       (void)vt;
       (void)update_history;
     }
-    if (rec.episode < episodes_.size()) {
-      ContactEpisode& e = episodes_[rec.episode];
-      e.max_overlap = std::max(e.max_overlap, frame.overlap);
-      e.max_normal_force = std::max(e.max_normal_force, nr.f_total);
+    if (ContactEpisode* e = kept_episode(rec)) {
+      e->max_overlap = std::max(e->max_overlap, frame.overlap);
+      e->max_normal_force = std::max(e->max_normal_force, nr.f_total);
     }
     return inc;
   }
@@ -273,8 +277,7 @@ class ContactBook {
         ledger_.diss_normal += 0.5 * s_.dt * rec.ls.pending.power_normal;
         ledger_.diss_tangential += 0.5 * s_.dt * rec.ls.pending.power_tangential;
       }
-      if (rec.episode < episodes_.size())
-        episodes_[rec.episode].end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
+      if (ContactEpisode* e = kept_episode(rec)) e->end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
       rec.open = false;
       free_.push_back(slot);
       if (!keyed_.empty()) keyed_.erase(key(i, j));
