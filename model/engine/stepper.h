@@ -30,11 +30,24 @@
 // particles at once, which are the same operations in the same order, without
 // the per-candidate outcomes and the incidence lists of the phases above.
 //
+// Constant per run or per neighbour build, computed once (the same expressions,
+// so the same bits as computing them at every use): each particle's half-step
+// kicks dt/2 / m and dt/2 / (0.4 m R^2); each candidate's R* and m*.
+//
+// One thread evaluates the candidates in batches of kBatch, in stages: the
+// frames of the batch (square root and division of |d|), then the normal slot
+// and k_t, gamma_t of its touching contacts (three square roots more), then in
+// candidate order the history update, the book and the sums. Each stage's
+// iterations are independent, so the processor overlaps their square roots and
+// divisions, which a single pass over a long chain of dependent ones cannot;
+// the arithmetic of each contact and the order of every sum are unchanged.
+//
 // Template parameters: the tangential model T (its history size and arms) and
 // the feature set F (features.h); what F leaves out is not compiled.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -75,7 +88,26 @@ class Stepper {
     std::uint32_t i = 0;
     std::int32_t j = 0;
     std::int32_t slot = Book::kNoRecord;  // its record in the book while it touches
+    double r_eff = 0.0;  // R*: R_i R_j / (R_i + R_j), R_i for a wall
+    double m_eff = 0.0;  // m*: m_i m_j / (m_i + m_j), m_i for a wall
   };
+  /// A particle's half-step kicks: dt/2 / m and dt/2 / I.
+  struct Kick {
+    double v = 0.0;
+    double w = 0.0;
+  };
+  /// A touching contact ready for its tangential model: the first stages' results.
+  struct Prepared {
+    std::size_t k = 0;  // its candidate
+    ContactFrame frame;
+    ContactArms arms;
+    ContactVelocity cv;
+    NormalResult nr;
+    TangentialStiffness ts;
+  };
+  /// Candidates a batch holds (stepper.h head).
+  static constexpr std::size_t kBatch = 32;
+  using Batch = std::array<Prepared, kBatch>;
   enum : std::uint8_t { kApart = 0, kTouching = 1, kNew = 2 };
   struct NoIncrement {};
   /// What an evaluated contact applies, kept until its particles sum it.
@@ -88,10 +120,12 @@ class Stepper {
 
  public:
   Stepper(Scene& scene, const T& model)
-      : s_(scene), model_(model), book_(scene), neighbors_(scene.skin), threads_(std::max(1, scene.threads)) {}
+      : s_(scene), model_(model), book_(scene), neighbors_(scene.skin), threads_(std::max(1, scene.threads)),
+        batches_(static_cast<std::size_t>(threads_)) {}
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
+    compute_kicks();
     compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0));
     if constexpr (kUseLedger) {
       book_.book_viscous(/*setup=*/true);
@@ -139,15 +173,26 @@ class Stepper {
 
   std::ptrdiff_t particle_count() const { return static_cast<std::ptrdiff_t>(s_.particles.size()); }
 
-  void initial_integrate() {
+  /// Every particle's half-step kicks, once per run (mass and radius do not change).
+  void compute_kicks() {
     const double dtf = 0.5 * s_.dt;
+    kicks_.resize(s_.particles.size());
+    for (std::size_t k = 0; k < s_.particles.size(); ++k) {
+      const Particle& p = s_.particles[k];
+      kicks_[k].v = dtf / p.mass;
+      kicks_[k].w = dtf / kInertiaFactor / (p.radius * p.radius * p.mass);
+    }
+  }
+
+  void initial_integrate() {
     auto& ps = s_.particles;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
       Particle& p = ps[static_cast<std::size_t>(k)];
-      p.v += (dtf / p.mass) * p.f;
+      const Kick& kick = kicks_[static_cast<std::size_t>(k)];
+      p.v += kick.v * p.f;
       p.x += s_.dt * p.v;
-      if constexpr (kUseRotation) p.w += (dtf / kInertiaFactor / (p.radius * p.radius * p.mass)) * p.t;
+      if constexpr (kUseRotation) p.w += kick.w * p.t;
     }
   }
 
@@ -173,13 +218,13 @@ class Stepper {
   }
 
   void final_integrate() {
-    const double dtf = 0.5 * s_.dt;
     auto& ps = s_.particles;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
       Particle& p = ps[static_cast<std::size_t>(k)];
-      p.v += (dtf / p.mass) * p.f;
-      if constexpr (kUseRotation) p.w += (dtf / kInertiaFactor / (p.radius * p.radius * p.mass)) * p.t;
+      const Kick& kick = kicks_[static_cast<std::size_t>(k)];
+      p.v += kick.v * p.f;
+      if constexpr (kUseRotation) p.w += kick.w * p.t;
     }
   }
 
@@ -228,10 +273,11 @@ class Stepper {
     if constexpr (kUseGravity) f += p.mass * s_.gravity;
   }
 
-  /// One thread: one pass over the candidates in their order, each contact
-  /// opened, evaluated, booked and added to its particles at once. The same
-  /// operations in the same order as evaluate_in_parallel: each particle's sum
-  /// starts at zero and takes its contacts in candidate order, then gravity.
+  /// One thread: the candidates in batches (stepper.h head); in candidate order
+  /// each touching contact is opened, evaluated, booked and added to its
+  /// particles. The same operations in the same order as evaluate_in_parallel:
+  /// each particle's sum starts at zero and takes its contacts in candidate
+  /// order, then gravity.
   void evaluate_serially(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
     for (Particle& p : ps) {
@@ -239,22 +285,25 @@ class Stepper {
       p.t.setZero();
     }
     long pairs = 0, walls = 0;
-    for (std::size_t k = 0; k < candidates_.size(); ++k) {
-      Candidate& c = candidates_[k];
-      ContactFrame frame;
-      if (!frame_unless_apart(c, frame) || !(frame.overlap > 0.0)) continue;
-      if (!book_.holds(c.slot, c.i, c.j)) c.slot = book_.open(c.i, c.j, time, update_history);
-      ++(c.j < 0 ? walls : pairs);
-      book_.mark(c.slot, frame.overlap);
-      Outcome o;
-      interact(c, frame, book_.at(c.slot), update_history, o, want_samples ? &samples_[k] : nullptr);
-      if constexpr (kUseLedger) book_.add(o.ledger);
-      if (want_samples) book_.add_sample(samples_[k]);
-      Particle& pi = ps[c.i];
-      add_to_i(pi.f, pi.t, o);
-      if (c.j >= 0) {
-        Particle& pj = ps[static_cast<std::size_t>(c.j)];
-        add_to_j(pj.f, pj.t, o);
+    Batch& batch = batches_[0];
+    for (std::size_t k0 = 0; k0 < candidates_.size(); k0 += kBatch) {
+      const std::size_t touching = prepare_batch(k0, batch);
+      for (std::size_t b = 0; b < touching; ++b) {  // stage 3, in candidate order
+        const Prepared& p = batch[b];
+        Candidate& c = candidates_[p.k];
+        if (!book_.holds(c.slot, c.i, c.j)) c.slot = book_.open(c.i, c.j, time, update_history);
+        ++(c.j < 0 ? walls : pairs);
+        book_.mark(c.slot, p.frame.overlap);
+        Outcome o;
+        finish(c, p, book_.at(c.slot), update_history, o, want_samples ? &samples_[p.k] : nullptr);
+        if constexpr (kUseLedger) book_.add(o.ledger);
+        if (want_samples) book_.add_sample(samples_[p.k]);
+        Particle& pi = ps[c.i];
+        add_to_i(pi.f, pi.t, o);
+        if (c.j >= 0) {
+          Particle& pj = ps[static_cast<std::size_t>(c.j)];
+          add_to_j(pj.f, pj.t, o);
+        }
       }
     }
     pair_contacts_ = pairs;
@@ -264,9 +313,26 @@ class Stepper {
       for (Particle& p : ps) add_gravity(p.f, p);
   }
 
-  /// Several threads: the three phases of the file's head.
+  /// Stages 1 and 2 (stepper.h head) for the candidates [k0, k0 + kBatch): the
+  /// touching ones into batch[0, returned count), in candidate order (reads
+  /// the particles only).
+  std::size_t prepare_batch(std::size_t k0, Batch& batch) const {
+    const std::size_t k1 = std::min(candidates_.size(), k0 + kBatch);
+    std::size_t touching = 0;
+    for (std::size_t k = k0; k < k1; ++k) {  // stage 1: the frames
+      Prepared& p = batch[touching];
+      if (!frame_unless_apart(candidates_[k], p.frame) || !(p.frame.overlap > 0.0)) continue;
+      p.k = k;
+      ++touching;
+    }
+    for (std::size_t b = 0; b < touching; ++b) prepare(candidates_[batch[b].k], batch[b]);  // stage 2
+    return touching;
+  }
+
+  /// Several threads: the three phases of the file's head, phase 1 by batches.
   void evaluate_in_parallel(bool update_history, double time, bool want_samples) {
     const auto nc = static_cast<std::ptrdiff_t>(candidates_.size());
+    const auto n_batches = (nc + static_cast<std::ptrdiff_t>(kBatch) - 1) / static_cast<std::ptrdiff_t>(kBatch);
 
     // 1. every candidate whose record is open, in parallel; new contacts noted
     long pairs = 0, walls = 0;
@@ -275,22 +341,25 @@ class Stepper {
 #pragma omp parallel num_threads(threads_) if (threads_ > 1)
     {
     std::vector<std::size_t>& fresh = fresh_[thread_index()];
+    Batch& batch = batches_[thread_index()];
 #pragma omp for schedule(static) reduction(+ : pairs, walls)
-    for (std::ptrdiff_t k = 0; k < nc; ++k) {
-      const Candidate& c = candidates_[static_cast<std::size_t>(k)];
-      std::uint8_t& state = state_[static_cast<std::size_t>(k)];
-      ContactFrame frame;
-      if (!frame_unless_apart(c, frame) || !(frame.overlap > 0.0)) {
-        state = kApart;
-      } else if (!book_.holds(c.slot, c.i, c.j)) {
-        state = kNew;
-        fresh.push_back(static_cast<std::size_t>(k));
-      } else {
-        state = kTouching;
-        ++(c.j < 0 ? walls : pairs);
-        book_.mark(c.slot, frame.overlap);
-        interact(c, frame, book_.at(c.slot), update_history, outcome_[static_cast<std::size_t>(k)],
-                 want_samples ? &samples_[static_cast<std::size_t>(k)] : nullptr);
+    for (std::ptrdiff_t q = 0; q < n_batches; ++q) {
+      const std::size_t k0 = static_cast<std::size_t>(q) * kBatch;
+      const std::size_t k1 = std::min(candidates_.size(), k0 + kBatch);
+      std::fill(state_.begin() + static_cast<std::ptrdiff_t>(k0), state_.begin() + static_cast<std::ptrdiff_t>(k1), kApart);
+      const std::size_t touching = prepare_batch(k0, batch);
+      for (std::size_t b = 0; b < touching; ++b) {
+        const Prepared& p = batch[b];
+        const Candidate& c = candidates_[p.k];
+        if (!book_.holds(c.slot, c.i, c.j)) {
+          state_[p.k] = kNew;
+          fresh.push_back(p.k);
+        } else {
+          state_[p.k] = kTouching;
+          ++(c.j < 0 ? walls : pairs);
+          book_.mark(c.slot, p.frame.overlap);
+          finish(c, p, book_.at(c.slot), update_history, outcome_[p.k], want_samples ? &samples_[p.k] : nullptr);
+        }
       }
     }
     }
@@ -361,11 +430,11 @@ class Stepper {
     };
     candidates_.clear();
     for (const auto& [i, j] : neighbors_.pairs())
-      candidates_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), find(i, static_cast<long>(j))});
+      candidates_.push_back(candidate(i, static_cast<long>(j), find(i, static_cast<long>(j))));
     if constexpr (kUseWalls) {
       for (const auto& [i, w] : neighbors_.wall_pairs()) {
         const long j = -static_cast<long>(w) - 1;
-        candidates_.push_back({static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), find(i, j)});
+        candidates_.push_back(candidate(i, j, find(i, j)));
       }
     }
     book_.reserve(candidates_.size());
@@ -387,25 +456,58 @@ class Stepper {
     }
   }
 
+  /// Candidate (i, j) with its record slot and its pair's R* and m*.
+  Candidate candidate(std::size_t i, long j, std::int32_t slot) const {
+    const Particle& pi = s_.particles[i];
+    const bool wall = j < 0;
+    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
+    const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
+    const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
+    return {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), slot, r_eff, m_eff};
+  }
+
+  const PairParameters& parameters(const Candidate& c) const {
+    const int mi = s_.particles[c.i].material;
+    return c.j < 0 ? s_.wall_parameters(mi, s_.walls[static_cast<std::size_t>(-c.j - 1)])
+                   : s_.parameters(mi, s_.particles[static_cast<std::size_t>(c.j)].material);
+  }
+
+  /// The stages before the tangential model, for a touching contact whose
+  /// frame `p.frame` holds: arms, relative velocity, the normal slot, k_t and
+  /// gamma_t (reads the particles only).
+  void prepare(const Candidate& c, Prepared& p) const {
+    const Particle& pi = s_.particles[c.i];
+    const bool wall = c.j < 0;
+    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(c.j)];
+    const PairParameters& pp = parameters(c);
+    p.arms = contact_arms(p.frame, T::arms);
+    const Vec3 zero = Vec3::Zero();
+    p.cv = contact_velocity(p.frame, p.arms, pi.v, wall ? zero : pj->v, kUseRotation ? pi.w : zero,
+                            (kUseRotation && !wall) ? pj->w : zero);
+    p.nr = pp.normal.evaluate(p.frame.overlap, c.r_eff, c.m_eff, p.cv.vn);
+    p.ts = model_.stiffness(pp.normal, p.nr, pp.tangential);
+  }
+
   /// Evaluate the contact (normal slot, then tangential model) into its
   /// outcome, then settle its record (thread-safe: writes `rec`, `out`, `sample`).
   void interact(const Candidate& c, const ContactFrame& frame, typename Book::Record& rec, bool update_history,
                 Outcome& out, ContactSample* sample) {
-    const Particle& pi = s_.particles[c.i];
-    const bool wall = c.j < 0;
-    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(c.j)];
-    const PairParameters& pp = wall ? s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)])
-                                    : s_.parameters(pi.material, pj->material);
-    const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
-    const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
+    Prepared p;
+    p.frame = frame;
+    prepare(c, p);
+    finish(c, p, rec, update_history, out, sample);
+  }
 
-    const ContactArms arms = contact_arms(frame, T::arms);
-    const Vec3 zero = Vec3::Zero();
-    const ContactVelocity cv = contact_velocity(frame, arms, pi.v, wall ? zero : pj->v,
-                                                kUseRotation ? pi.w : zero,
-                                                (kUseRotation && !wall) ? pj->w : zero);
-    const NormalResult nr = pp.normal.evaluate(frame.overlap, r_eff, m_eff, cv.vn);
-    const TangentialStiffness ts = model_.stiffness(pp.normal, nr, pp.tangential);
+  /// The tangential model on the contact's history, the outcome, and its
+  /// record settled (thread-safe: writes `rec`, `out`, `sample`).
+  void finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history, Outcome& out,
+              ContactSample* sample) {
+    const bool wall = c.j < 0;
+    const ContactFrame& frame = p.frame;
+    const ContactArms& arms = p.arms;
+    const ContactVelocity& cv = p.cv;
+    const NormalResult& nr = p.nr;
+    const TangentialStiffness& ts = p.ts;
     const TangentialOutput to =
         model_.evaluate(std::span<double, T::history_size>(rec.history),
                         tangential_input(frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update_history));
@@ -430,6 +532,8 @@ class Stepper {
   NeighborList neighbors_;
   int threads_;
   std::vector<Candidate> candidates_;  // pairs by (i, j), then (particle, wall) pairs
+  std::vector<Kick> kicks_;            // by particle
+  std::vector<Batch> batches_;          // by thread: the touching contacts of its batch
   std::vector<std::uint8_t> state_;     // by candidate, this pass
   std::vector<Outcome> outcome_;        // by candidate, this pass
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
