@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "../kernel/contact_frame.h"
+#include "../kernel/inline.h"
 #include "../kernel/energy_ledger.h"
 #include "../kernel/normal_force.h"
 #include "../kernel/tangential_ledger.h"
@@ -289,27 +290,23 @@ class ContactBook {
   /// integrated by the trapezoidal rule (nothing is booked at set-up).
   void book_viscous(bool setup) {
     if constexpr (kUseLedger) {
-      // each record's powers and increments in parallel, summed in order of first touch
-      const Vec3 zero = Vec3::Zero();
-      const double half_dt = 0.5 * s_.dt;
       const auto n_open = static_cast<std::ptrdiff_t>(open_.size());
       const int threads = std::max(1, s_.threads);
-      viscous_increments_.resize(open_.size());
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-      for (std::ptrdiff_t k = 0; k < n_open; ++k) {
-        Record& rec = at(open_[static_cast<std::size_t>(k)]);
-        const std::size_t i = rec.i;
-        const long j = rec.j;
-        PendingViscous& pv = rec.ls.pending;
-        const Particle& pi = s_.particles[i];
-        const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
-        const double p_normal = -pv.f_normal * vr.dot(pv.n);
-        const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
-        viscous_increments_[static_cast<std::size_t>(k)] = {half_dt * (pv.power_normal + p_normal),
-                                                            half_dt * (pv.power_tangential + p_tangential)};
-        pv.power_normal = p_normal;
-        pv.power_tangential = p_tangential;
+      if (threads == 1) {  // one pass: each record's increments added as they come, in order of first touch
+        for (const std::int32_t slot : open_) {
+          const std::pair<double, double> inc = viscous_step(at(slot));
+          if (!setup) {
+            ledger_.diss_normal += inc.first;
+            ledger_.diss_tangential += inc.second;
+          }
+        }
+        return;
       }
+      // each record's powers and increments in parallel, summed in order of first touch
+      viscous_increments_.resize(open_.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (std::ptrdiff_t k = 0; k < n_open; ++k)
+        viscous_increments_[static_cast<std::size_t>(k)] = viscous_step(at(open_[static_cast<std::size_t>(k)]));
       if (!setup) {
         for (const auto& [normal, tangential] : viscous_increments_) {
           ledger_.diss_normal += normal;
@@ -380,6 +377,25 @@ class ContactBook {
     return pi.radius + pj.radius - d.norm();
   }
 
+  /// A record's viscous powers with the current velocities (kept for the next
+  /// step) and its trapezoids dt/2 (P(t - dt) + P(t)), normal and tangential.
+  std::pair<double, double> viscous_step(Record& rec) const {
+    const Vec3 zero = Vec3::Zero();
+    const double half_dt = 0.5 * s_.dt;
+    const std::size_t i = rec.i;
+    const long j = rec.j;
+    PendingViscous& pv = rec.ls.pending;
+    const Particle& pi = s_.particles[i];
+    const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
+    const double p_normal = -pv.f_normal * vr.dot(pv.n);
+    const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
+    const std::pair<double, double> inc{half_dt * (pv.power_normal + p_normal),
+                                        half_dt * (pv.power_tangential + p_tangential)};
+    pv.power_normal = p_normal;
+    pv.power_tangential = p_tangential;
+    return inc;
+  }
+
   /// Time at which the overlap crossed zero between the previous step and this one.
   double crossing_time(double time, double before, double now) const {
     return time - s_.dt + s_.dt * before / (before - now);
@@ -387,7 +403,7 @@ class ContactBook {
 
   /// Relative tangential velocity at contact (i, j) with the current particle
   /// velocities and the contact geometry of the last evaluation.
-  Vec3 tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
+  DEMV_INLINE Vec3 tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
     const Vec3 zero = Vec3::Zero();
     const Particle& pi = s_.particles[i];
     const bool wall = j < 0;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 
+#include "../kernel/inline.h"
 #include "../kernel/vec3.h"
 
 namespace demv {
@@ -26,7 +27,7 @@ struct Domain {
   /// d reduced to its nearest periodic image: d_k - L_k nearbyint(d_k / L_k),
   /// with the common case |d_k| < L_k (two wrapped positions) done without
   /// the division and the rounding call.
-  Vec3 nearest(Vec3 d) const {
+  DEMV_INLINE Vec3 nearest(Vec3 d) const {
     for (int k = 0; k < 3; ++k) {
       if (!periodic[k]) continue;
       const double L = length(k);

@@ -232,7 +232,7 @@ class Stepper {
   /// the pair is certainly apart: centres farther than (1 + 1e-12) (R_i + R_j),
   /// far beyond the rounding of |d| (a closer pair gets its frame, whose overlap
   /// decides exactly).
-  bool frame_unless_apart(const Candidate& c, ContactFrame& frame) const {
+  DEMV_INLINE bool frame_unless_apart(const Candidate& c, ContactFrame& frame) const {
     const auto& ps = s_.particles;
     const Particle& pi = ps[c.i];
     if (c.j < 0) {
@@ -316,7 +316,7 @@ class Stepper {
   /// Stages 1 and 2 (stepper.h head) for the candidates [k0, k0 + kBatch): the
   /// touching ones into batch[0, returned count), in candidate order (reads
   /// the particles only).
-  std::size_t prepare_batch(std::size_t k0, Batch& batch) const {
+  DEMV_INLINE std::size_t prepare_batch(std::size_t k0, Batch& batch) const {
     const std::size_t k1 = std::min(candidates_.size(), k0 + kBatch);
     std::size_t touching = 0;
     for (std::size_t k = k0; k < k1; ++k) {  // stage 1: the frames
@@ -475,7 +475,7 @@ class Stepper {
   /// The stages before the tangential model, for a touching contact whose
   /// frame `p.frame` holds: arms, relative velocity, the normal slot, k_t and
   /// gamma_t (reads the particles only).
-  void prepare(const Candidate& c, Prepared& p) const {
+  DEMV_INLINE void prepare(const Candidate& c, Prepared& p) const {
     const Particle& pi = s_.particles[c.i];
     const bool wall = c.j < 0;
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(c.j)];
@@ -500,7 +500,7 @@ class Stepper {
 
   /// The tangential model on the contact's history, the outcome, and its
   /// record settled (thread-safe: writes `rec`, `out`, `sample`).
-  void finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history, Outcome& out,
+  DEMV_INLINE void finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history, Outcome& out,
               ContactSample* sample) {
     const bool wall = c.j < 0;
     const ContactFrame& frame = p.frame;

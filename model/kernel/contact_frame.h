@@ -13,6 +13,7 @@
 // A tangential model declares which convention it follows.
 #pragma once
 
+#include "inline.h"
 #include "vec3.h"
 
 namespace demv {
@@ -30,7 +31,7 @@ struct ContactFrame {
 };
 
 /// Sphere-sphere frame; `overlap > 0` means contact.
-inline ContactFrame sphere_sphere_frame(const Vec3& xi, const Vec3& xj, double ri, double rj) {
+DEMV_INLINE ContactFrame sphere_sphere_frame(const Vec3& xi, const Vec3& xj, double ri, double rj) {
   ContactFrame f;
   f.d = xi - xj;
   f.r = f.d.norm();
@@ -43,7 +44,7 @@ inline ContactFrame sphere_sphere_frame(const Vec3& xi, const Vec3& xj, double r
 
 /// Sphere-plane frame for a plane through `point` with unit `normal` pointing
 /// into the domain. The plane plays particle j.
-inline ContactFrame sphere_plane_frame(const Vec3& xi, double ri, const Vec3& point, const Vec3& normal) {
+DEMV_INLINE ContactFrame sphere_plane_frame(const Vec3& xi, double ri, const Vec3& point, const Vec3& normal) {
   ContactFrame f;
   f.r = (xi - point).dot(normal);
   f.d = f.r * normal;
@@ -59,7 +60,7 @@ struct ContactArms {
   double torque_i = 0.0, torque_j = 0.0;      // lever arms of the tangential force
 };
 
-inline ContactArms contact_arms(const ContactFrame& f, ArmConvention c) {
+DEMV_INLINE ContactArms contact_arms(const ContactFrame& f, ArmConvention c) {
   const double half = 0.5 * f.overlap;
   ContactArms a;
   a.torque_i = f.radius_i - half;
@@ -81,7 +82,7 @@ struct ContactVelocity {
 };
 
 /// v_c split into normal and tangential parts; w_j and v_j are zero for a wall.
-inline ContactVelocity contact_velocity(const ContactFrame& f, const ContactArms& arms, const Vec3& vi,
+DEMV_INLINE ContactVelocity contact_velocity(const ContactFrame& f, const ContactArms& arms, const Vec3& vi,
                                         const Vec3& vj, const Vec3& wi, const Vec3& wj) {
   ContactVelocity out;
   const Vec3 vr = vi - vj;

@@ -13,6 +13,7 @@
 #include <span>
 #include <string_view>
 
+#include "inline.h"
 #include "tangential_slot.h"
 #include "tangential_stiffness.h"
 
@@ -23,7 +24,7 @@ struct IncrementalRescaleTangential : MindlinStiffness {
   static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "incremental_rescale";
 
-  TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
+  DEMV_INLINE TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
     TangentialOutput out;
     const Vec3 stored = load_vec(h);
     out.f_start = in.update_history ? rotate_into_plane(stored, in.n) : stored;

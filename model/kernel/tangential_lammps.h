@@ -26,6 +26,7 @@
 #include <span>
 #include <string_view>
 
+#include "inline.h"
 #include "tangential_slot.h"
 #include "tangential_stiffness.h"
 
@@ -50,7 +51,7 @@ struct LammpsTangential {
     }
   }
 
-  TangentialOutput evaluate(std::span<double, history_size> hist, const TangentialInput& in) const {
+  DEMV_INLINE TangentialOutput evaluate(std::span<double, history_size> hist, const TangentialInput& in) const {
     TangentialOutput out;
     const double kt = in.kt;
     const double f_lim = in.mu * std::fabs(in.fn);

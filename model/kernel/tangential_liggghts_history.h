@@ -14,6 +14,7 @@
 #include <span>
 #include <string_view>
 
+#include "inline.h"
 #include "tangential_slot.h"
 #include "tangential_stiffness.h"
 
@@ -24,7 +25,7 @@ struct LiggghtsHistoryTangential : MindlinStiffness {
   static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "liggghts_history";
 
-  TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
+  DEMV_INLINE TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
     TangentialOutput out;
     Vec3 s = load_vec(h);
     const Vec3 s_projected_old = s - s.dot(in.n) * in.n;

@@ -21,6 +21,7 @@
 #include <span>
 #include <string_view>
 
+#include "inline.h"
 #include "slip_fraction.h"
 #include "tangential_slot.h"
 #include "tangential_stiffness.h"
@@ -39,7 +40,7 @@ struct ProposedTangential : MindlinStiffness {
 
   static double friction_limit(double mu, double fn) { return mu * std::max(fn, 0.0); }
 
-  TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
+  DEMV_INLINE TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
     TangentialOutput out;
     const Vec3 stored = load_vec(h);
     out.f_start = in.update_history ? rotate_into_plane(stored, in.n) : stored;
