@@ -57,7 +57,7 @@ struct ProposedTangential : MindlinStiffness {
   }
 
  private:
-  static void evaluate_elastic_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
+  DEMV_INLINE static void evaluate_elastic_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
     const Vec3 trial = out.f_start + df;
     if (trial.squaredNorm() <= f_lim * f_lim) {
       out.state = SlipState::stick;
@@ -76,7 +76,7 @@ struct ProposedTangential : MindlinStiffness {
     out.force = out.f_elastic + out.f_viscous;
   }
 
-  static void evaluate_total_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
+  DEMV_INLINE static void evaluate_total_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
     const Vec3 trial = out.f_start + df + fv;
     out.f_viscous = fv;
     if (trial.squaredNorm() <= f_lim * f_lim) {

@@ -20,6 +20,7 @@
 #include <string_view>
 
 #include "contact_frame.h"
+#include "inline.h"
 #include "vec3.h"
 
 namespace demv {
@@ -67,7 +68,7 @@ inline void store_vec(std::span<double> h, const Vec3& v) {
 /// Rotate a tangential vector into the plane normal to n, keeping its magnitude
 /// (MODEL.md §4 step 1). A vector exactly along n has no tangential direction
 /// left and is dropped.
-inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
+DEMV_INLINE Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
   const double mag2 = v.squaredNorm();
   if (mag2 == 0.0) return Vec3::Zero();
   const Vec3 p = v - v.dot(n) * n;
