@@ -5,9 +5,8 @@
 // inliner then stops at its unit-growth limits and leaves small kernel helpers
 // (the frame, the relative velocity, the tangential model's evaluation) as calls
 // inside the loop. Marked helpers are inlined wherever they are used: the
-// arithmetic is the same, only the calls go (settled_bed_10k, 2 threads:
-// harness bench, README "Benchmarks"). Raising the limits for the whole unit
-// (--param inline-unit-growth) did as well but tripled its compile time.
+// arithmetic is the same, only the calls go. Raising the limits for the whole
+// unit (--param inline-unit-growth) did as well but tripled its compile time.
 #pragma once
 
 #define DEMV_INLINE [[gnu::always_inline]] inline
