@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -101,6 +102,9 @@ class ContactBook {
   }
   Record& at(std::int32_t slot) { return records_[static_cast<std::size_t>(slot)]; }
 
+  /// The episode of a record evaluated before it is opened (none yet).
+  static constexpr std::size_t kNoEpisode = std::numeric_limits<std::size_t>::max();
+
   /// The record's episode when it is among the first kMaxKeptEpisodes, else null.
   ContactEpisode* kept_episode(const Record& rec) {
     return rec.episode < episodes_.size() ? &episodes_[rec.episode] : nullptr;
@@ -143,6 +147,22 @@ class ContactBook {
     rec.episode = episode_count_++;
     if (rec.episode < kMaxKeptEpisodes) episodes_.push_back(e);
     open_.push_back(slot);
+    return slot;
+  }
+
+  /// Opens the record of contact (i, j) whose first evaluation `evaluated`
+  /// already holds, made on a fresh record with episode kNoEpisode (a host that
+  /// evaluates new contacts before it opens them in order): the history and
+  /// ledger state move in, the episode takes the evaluation's extremes. The same
+  /// record as opening first and evaluating after.
+  std::int32_t open_evaluated(std::size_t i, long j, double time, bool update_history, const Record& evaluated,
+                              double overlap, double f_normal) {
+    const std::int32_t slot = open(i, j, time, update_history);
+    Record& rec = at(slot);
+    rec.history = evaluated.history;
+    rec.ls = evaluated.ls;
+    mark(slot, overlap);
+    note_extremes(rec, overlap, f_normal);
     return slot;
   }
 
@@ -207,11 +227,16 @@ class ContactBook {
       (void)vt;
       (void)update_history;
     }
-    if (ContactEpisode* e = kept_episode(rec)) {
-      e->max_overlap = std::max(e->max_overlap, frame.overlap);
-      e->max_normal_force = std::max(e->max_normal_force, nr.f_total);
-    }
+    note_extremes(rec, frame.overlap, nr.f_total);
     return inc;
+  }
+
+  /// The episode's largest overlap and normal force so far (thread-safe: its own episode).
+  void note_extremes(const Record& rec, double overlap, double f_normal) {
+    if (ContactEpisode* e = kept_episode(rec)) {
+      e->max_overlap = std::max(e->max_overlap, overlap);
+      e->max_normal_force = std::max(e->max_normal_force, f_normal);
+    }
   }
 
   /// Adds one contact's ledger terms (call in the order of the contacts).

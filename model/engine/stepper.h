@@ -16,19 +16,23 @@
 //   follow tangential_ledger.h; the booking itself is contact_book.h.
 //
 // Threads (`threads` > 1, OpenMP) give bitwise the results of one thread:
-//   1. every candidate contact (neighbor_list.h) is evaluated in parallel; an
-//      evaluation reads the particles and writes only its own record (history,
-//      ledger state, episode extremes) and its own outcome slot;
-//   2. one serial pass in candidate order opens the records of new contacts
-//      (episodes in a fixed order) and sums the ledger terms;
-//   3. each particle sums its contacts' forces and torques in parallel, in
-//      candidate order (pairs by (i, j), then walls): the order of a serial loop
-//      over the contacts that adds each force to i and subtracts it from j.
+//   1. the candidates are cut into one range per thread (equal shares, whole
+//      batches); each thread evaluates its range in candidate order, as the
+//      one-thread pass does, and adds each force at once to the particles only
+//      its own range touches (their sums start at zero and take their contacts
+//      in candidate order, as with one thread); a contact's evaluation writes
+//      its own record and, when a particle is shared with another range or the
+//      sums below need it, its own outcome slot; a new contact is evaluated on
+//      a fresh record (the state opening gives it) and noted;
+//   2. one serial pass in candidate order opens the records of the new
+//      contacts (episodes in a fixed order), moves their evaluation in, and
+//      sums the ledger terms and the samples;
+//   3. each shared particle sums its contacts' outcomes in candidate order
+//      (pairs by (i, j), then walls); then every particle adds gravity.
 // No floating-point sum depends on how the work is split among threads. One
 // thread makes a single pass instead (evaluate_serially): each contact in
 // candidate order is opened if new, evaluated, booked and added to its two
-// particles at once, which are the same operations in the same order, without
-// the per-candidate outcomes and the incidence lists of the phases above.
+// particles at once, which are the same operations in the same order.
 //
 // Constant per run or per neighbour build, computed once (the same expressions,
 // so the same bits as computing them at every use): each particle's half-step
@@ -57,10 +61,6 @@
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
@@ -105,6 +105,16 @@ class Stepper {
     NormalResult nr;
     TangentialStiffness ts;
   };
+  /// A new contact met by the threaded pass: evaluated on a fresh record (the
+  /// state opening gives it, with no episode yet), opened in candidate order after.
+  struct Fresh {
+    std::size_t k = 0;  // its candidate
+    typename Book::Record rec;
+    double overlap = 0.0;
+    double f_normal = 0.0;
+  };
+  static constexpr int kShared = -1;     // owner_: touched by the candidates of more than one range
+  static constexpr int kUntouched = -2;  // owner_: by no candidate
   /// Candidates a batch holds (stepper.h head).
   static constexpr std::size_t kBatch = 32;
   using Batch = std::array<Prepared, kBatch>;
@@ -163,14 +173,6 @@ class Stepper {
   }
 
  private:
-  static std::size_t thread_index() {
-#ifdef _OPENMP
-    return static_cast<std::size_t>(omp_get_thread_num());
-#else
-    return 0;
-#endif
-  }
-
   std::ptrdiff_t particle_count() const { return static_cast<std::ptrdiff_t>(s_.particles.size()); }
 
   /// Every particle's half-step kicks, once per run (mass and radius do not change).
@@ -329,62 +331,67 @@ class Stepper {
     return touching;
   }
 
-  /// Several threads: the three phases of the file's head, phase 1 by batches.
+  /// Several threads: the three phases of the file's head.
   void evaluate_in_parallel(bool update_history, double time, bool want_samples) {
-    const auto nc = static_cast<std::ptrdiff_t>(candidates_.size());
-    const auto n_batches = (nc + static_cast<std::ptrdiff_t>(kBatch) - 1) / static_cast<std::ptrdiff_t>(kBatch);
+    auto& ps = s_.particles;
+    const bool keep_all = kUseLedger || want_samples;  // every outcome kept for the sums in candidate order
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::ptrdiff_t q = 0; q < particle_count(); ++q) {
+      ps[static_cast<std::size_t>(q)].f.setZero();
+      ps[static_cast<std::size_t>(q)].t.setZero();
+    }
 
-    // 1. every candidate whose record is open, in parallel; new contacts noted
+    // 1. each range of candidates by one thread, in batches; new contacts
+    //    evaluated on a fresh record and noted
     long pairs = 0, walls = 0;
-    fresh_.resize(static_cast<std::size_t>(threads_));
     for (auto& f : fresh_) f.clear();
-#pragma omp parallel num_threads(threads_) if (threads_ > 1)
-    {
-    std::vector<std::size_t>& fresh = fresh_[thread_index()];
-    Batch& batch = batches_[thread_index()];
-#pragma omp for schedule(static) reduction(+ : pairs, walls)
-    for (std::ptrdiff_t q = 0; q < n_batches; ++q) {
-      const std::size_t k0 = static_cast<std::size_t>(q) * kBatch;
-      const std::size_t k1 = std::min(candidates_.size(), k0 + kBatch);
-      std::fill(state_.begin() + static_cast<std::ptrdiff_t>(k0), state_.begin() + static_cast<std::ptrdiff_t>(k1), kApart);
-      const std::size_t touching = prepare_batch(k0, batch);
-      for (std::size_t b = 0; b < touching; ++b) {
-        const Prepared& p = batch[b];
-        const Candidate& c = candidates_[p.k];
-        if (!book_.holds(c.slot, c.i, c.j)) {
-          state_[p.k] = kNew;
-          fresh.push_back(p.k);
-        } else {
-          state_[p.k] = kTouching;
+#pragma omp parallel for schedule(static, 1) num_threads(threads_) reduction(+ : pairs, walls)
+    for (int r = 0; r < threads_; ++r) {
+      std::vector<Fresh>& fresh = fresh_[static_cast<std::size_t>(r)];
+      Batch& batch = batches_[static_cast<std::size_t>(r)];
+      const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
+      for (std::size_t k0 = range_start_[static_cast<std::size_t>(r)]; k0 < end; k0 += kBatch) {
+        const auto first = state_.begin() + static_cast<std::ptrdiff_t>(k0);
+        std::fill(first, first + static_cast<std::ptrdiff_t>(std::min(kBatch, end - k0)), kApart);
+        const std::size_t touching = prepare_batch(k0, batch);
+        for (std::size_t b = 0; b < touching; ++b) {
+          const Prepared& p = batch[b];
+          const Candidate& c = candidates_[p.k];
+          ContactSample* sample = want_samples ? &samples_[p.k] : nullptr;
           ++(c.j < 0 ? walls : pairs);
-          book_.mark(c.slot, p.frame.overlap);
-          finish(c, p, book_.at(c.slot), update_history, outcome_[p.k], want_samples ? &samples_[p.k] : nullptr);
+          Outcome o;
+          if (book_.holds(c.slot, c.i, c.j)) {
+            book_.mark(c.slot, p.frame.overlap);
+            finish(c, p, book_.at(c.slot), update_history, o, sample);
+          } else {
+            Fresh& nf = fresh.emplace_back();
+            nf.k = p.k;
+            nf.rec.episode = Book::kNoEpisode;
+            nf.overlap = p.frame.overlap;
+            nf.f_normal = p.nr.f_total;
+            finish(c, p, nf.rec, update_history, o, sample);
+          }
+          state_[p.k] = kTouching;
+          const bool own_i = owner_[c.i] == r;
+          const bool own_j = c.j < 0 || owner_[static_cast<std::size_t>(c.j)] == r;
+          if (keep_all || !own_i || !own_j) outcome_[p.k] = o;
+          if (own_i) add_to_i(ps[c.i].f, ps[c.i].t, o);
+          if (c.j >= 0 && own_j) add_to_j(ps[static_cast<std::size_t>(c.j)].f, ps[static_cast<std::size_t>(c.j)].t, o);
         }
       }
     }
-    }
 
-    // 2. in candidate order: new contacts open their record, the ledger adds up
+    // 2. in candidate order (the ranges in order, each in order): new contacts
+    //    open their record, the ledger and the samples add up
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
-    // the new ones, in candidate order: each thread noted its own in increasing
-    // order over its block of candidates, the blocks in thread order (sorted
-    // again for certainty)
-    fresh_all_.clear();
-    for (const auto& f : fresh_) fresh_all_.insert(fresh_all_.end(), f.begin(), f.end());
-    std::sort(fresh_all_.begin(), fresh_all_.end());
-    for (const std::size_t k : fresh_all_) {
-      Candidate& c = candidates_[k];
-      ContactFrame frame;
-      frame_unless_apart(c, frame);
-      c.slot = book_.open(c.i, c.j, time, update_history);
-      book_.mark(c.slot, frame.overlap);
-      interact(c, frame, book_.at(c.slot), update_history, outcome_[k], want_samples ? &samples_[k] : nullptr);
-      state_[k] = kTouching;
-      ++(c.j < 0 ? wall_contacts_ : pair_contacts_);
+    for (std::vector<Fresh>& list : fresh_) {
+      for (const Fresh& nf : list) {
+        Candidate& c = candidates_[nf.k];
+        c.slot = book_.open_evaluated(c.i, c.j, time, update_history, nf.rec, nf.overlap, nf.f_normal);
+      }
     }
-    // then the sums, in candidate order (the new ones' among them)
-    if (kUseLedger || want_samples) {
+    if (keep_all) {
       for (std::size_t k = 0; k < candidates_.size(); ++k) {
         if (state_[k] == kApart) continue;
         if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
@@ -393,15 +400,13 @@ class Stepper {
     }
     book_.end_broken(time);
 
-    // 3. each particle sums its contacts in candidate order
-    auto& ps = s_.particles;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
-    for (std::ptrdiff_t p = 0; p < particle_count(); ++p) {
+    // 3. each shared particle sums its contacts in candidate order; gravity last
+    const auto n_shared = static_cast<std::ptrdiff_t>(shared_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (std::ptrdiff_t q = 0; q < n_shared; ++q) {
       Vec3 f = Vec3::Zero();
       Vec3 t = Vec3::Zero();
-      const auto begin = incidence_start_[static_cast<std::size_t>(p)];
-      const auto end = incidence_start_[static_cast<std::size_t>(p) + 1];
-      for (auto e = begin; e < end; ++e) {
+      for (auto e = shared_start_[static_cast<std::size_t>(q)]; e < shared_start_[static_cast<std::size_t>(q) + 1]; ++e) {
         const std::uint32_t code = incidence_[e];
         const std::size_t k = code >> 1;
         if (state_[k] != kTouching) continue;
@@ -411,10 +416,13 @@ class Stepper {
           add_to_j(f, t, outcome_[k]);
         }
       }
-      Particle& pp = ps[static_cast<std::size_t>(p)];
-      add_gravity(f, pp);
+      Particle& pp = ps[shared_[static_cast<std::size_t>(q)]];
       pp.f = f;
       pp.t = t;
+    }
+    if constexpr (kUseGravity) {
+#pragma omp parallel for schedule(static) num_threads(threads_)
+      for (std::ptrdiff_t q = 0; q < particle_count(); ++q) add_gravity(ps[static_cast<std::size_t>(q)].f, ps[static_cast<std::size_t>(q)]);
     }
   }
 
@@ -439,20 +447,49 @@ class Stepper {
     }
     book_.reserve(candidates_.size());
     if (threads_ == 1) return;  // evaluate_serially needs no more
-    state_.assign(candidates_.size(), kApart);
-    outcome_.resize(candidates_.size());
-    incidence_start_.assign(s_.particles.size() + 1, 0);
-    for (const Candidate& c : candidates_) {
-      ++incidence_start_[c.i + 1];
-      if (c.j >= 0) ++incidence_start_[static_cast<std::size_t>(c.j) + 1];
+    const std::size_t nc = candidates_.size();
+    state_.assign(nc, kApart);
+    outcome_.resize(nc);
+    fresh_.resize(static_cast<std::size_t>(threads_));
+    // the ranges: equal shares of the candidates, cut at whole batches
+    range_start_.assign(static_cast<std::size_t>(threads_) + 1, nc);
+    for (int r = 0; r < threads_; ++r) {
+      const std::size_t share = nc * static_cast<std::size_t>(r) / static_cast<std::size_t>(threads_);
+      range_start_[static_cast<std::size_t>(r)] = std::min(nc, (share + kBatch - 1) / kBatch * kBatch);
     }
-    for (std::size_t p = 0; p < s_.particles.size(); ++p) incidence_start_[p + 1] += incidence_start_[p];
-    incidence_.resize(incidence_start_.back());
-    std::vector<std::size_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
-    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+    // each particle's owner: the one range whose candidates touch it, or shared
+    owner_.assign(s_.particles.size(), kUntouched);
+    const auto own = [&](std::size_t p, int r) { owner_[p] = owner_[p] == kUntouched || owner_[p] == r ? r : kShared; };
+    for (int r = 0; r < threads_; ++r) {
+      for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < range_start_[static_cast<std::size_t>(r) + 1]; ++k) {
+        own(candidates_[k].i, r);
+        if (candidates_[k].j >= 0) own(static_cast<std::size_t>(candidates_[k].j), r);
+      }
+    }
+    // the shared particles' candidates, each particle's in candidate order
+    shared_.clear();
+    std::vector<std::int32_t> shared_index(s_.particles.size(), -1);
+    for (std::size_t p = 0; p < s_.particles.size(); ++p) {
+      if (owner_[p] != kShared) continue;
+      shared_index[p] = static_cast<std::int32_t>(shared_.size());
+      shared_.push_back(p);
+    }
+    shared_start_.assign(shared_.size() + 1, 0);
+    const auto count = [&](std::size_t p) { if (shared_index[p] >= 0) ++shared_start_[static_cast<std::size_t>(shared_index[p]) + 1]; };
+    for (const Candidate& c : candidates_) {
+      count(c.i);
+      if (c.j >= 0) count(static_cast<std::size_t>(c.j));
+    }
+    for (std::size_t q = 0; q < shared_.size(); ++q) shared_start_[q + 1] += shared_start_[q];
+    incidence_.resize(shared_start_.back());
+    std::vector<std::size_t> fill(shared_start_.begin(), shared_start_.end() - 1);
+    const auto note = [&](std::size_t p, std::uint32_t code) {
+      if (shared_index[p] >= 0) incidence_[fill[static_cast<std::size_t>(shared_index[p])]++] = code;
+    };
+    for (std::size_t k = 0; k < nc; ++k) {
       const Candidate& c = candidates_[k];
-      incidence_[fill[c.i]++] = static_cast<std::uint32_t>(k << 1);
-      if (c.j >= 0) incidence_[fill[static_cast<std::size_t>(c.j)]++] = static_cast<std::uint32_t>((k << 1) | 1u);
+      note(c.i, static_cast<std::uint32_t>(k << 1));
+      if (c.j >= 0) note(static_cast<std::size_t>(c.j), static_cast<std::uint32_t>((k << 1) | 1u));
     }
   }
 
@@ -537,10 +574,12 @@ class Stepper {
   std::vector<std::uint8_t> state_;     // by candidate, this pass
   std::vector<Outcome> outcome_;        // by candidate, this pass
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
-  std::vector<std::size_t> incidence_start_;  // particle p's entries: [start[p], start[p + 1])
-  std::vector<std::uint32_t> incidence_;      // candidate k << 1, | 1 where p is its j
-  std::vector<std::vector<std::size_t>> fresh_;  // by thread: new contacts of the pass
-  std::vector<std::size_t> fresh_all_;
+  std::vector<std::size_t> range_start_;      // range r of the threaded pass: [start[r], start[r + 1])
+  std::vector<int> owner_;                    // by particle: the range whose candidates alone touch it
+  std::vector<std::size_t> shared_;           // the particles touched by more than one range, by index
+  std::vector<std::size_t> shared_start_;     // shared particle q's entries: [start[q], start[q + 1])
+  std::vector<std::uint32_t> incidence_;      // candidate k << 1, | 1 where the particle is its j
+  std::vector<std::vector<Fresh>> fresh_;     // by range: new contacts of the pass, in candidate order
   long pair_contacts_ = 0;
   long wall_contacts_ = 0;
 };
