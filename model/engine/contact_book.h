@@ -320,10 +320,7 @@ class ContactBook {
       if (threads == 1) {  // one pass: each record's increments added as they come, in order of first touch
         for (const std::int32_t slot : open_) {
           const std::pair<double, double> inc = viscous_step(at(slot));
-          if (!setup) {
-            ledger_.diss_normal += inc.first;
-            ledger_.diss_tangential += inc.second;
-          }
+          if (!setup) add_viscous(inc);
         }
         return;
       }
@@ -332,12 +329,8 @@ class ContactBook {
 #pragma omp parallel for schedule(static) num_threads(threads)
       for (std::ptrdiff_t k = 0; k < n_open; ++k)
         viscous_increments_[static_cast<std::size_t>(k)] = viscous_step(at(open_[static_cast<std::size_t>(k)]));
-      if (!setup) {
-        for (const auto& [normal, tangential] : viscous_increments_) {
-          ledger_.diss_normal += normal;
-          ledger_.diss_tangential += tangential;
-        }
-      }
+      if (!setup)
+        for (const auto& inc : viscous_increments_) add_viscous(inc);
     } else {
       (void)setup;
     }
@@ -419,6 +412,12 @@ class ContactBook {
     pv.power_normal = p_normal;
     pv.power_tangential = p_tangential;
     return inc;
+  }
+
+  /// Books one record's viscous trapezoids (normal, tangential).
+  void add_viscous(const std::pair<double, double>& inc) {
+    ledger_.diss_normal += inc.first;
+    ledger_.diss_tangential += inc.second;
   }
 
   /// Time at which the overlap crossed zero between the previous step and this one.

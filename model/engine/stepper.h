@@ -38,7 +38,7 @@
 // so the same bits as computing them at every use): each particle's half-step
 // kicks dt/2 / m and dt/2 / (0.4 m R^2); each candidate's R* and m*.
 //
-// One thread evaluates the candidates in batches of kBatch, in stages: the
+// Both passes take the candidates in batches of kBatch, in stages: the
 // frames of the batch (square root and division of |d|), then the normal slot
 // and k_t, gamma_t of its touching contacts (three square roots more), then in
 // candidate order the history update, the book and the sums. Each stage's
@@ -118,7 +118,7 @@ class Stepper {
   /// Candidates a batch holds (stepper.h head).
   static constexpr std::size_t kBatch = 32;
   using Batch = std::array<Prepared, kBatch>;
-  enum : std::uint8_t { kApart = 0, kTouching = 1, kNew = 2 };
+  enum : std::uint8_t { kApart = 0, kTouching = 1 };
   struct NoIncrement {};
   /// What an evaluated contact applies, kept until its particles sum it.
   struct Outcome {
@@ -274,6 +274,24 @@ class Stepper {
   void add_gravity(Vec3& f, const Particle& p) const {
     if constexpr (kUseGravity) f += p.mass * s_.gravity;
   }
+  /// Every particle's force and torque sums back to zero before a pass.
+  void clear_forces() {
+    auto& ps = s_.particles;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+    for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
+      ps[static_cast<std::size_t>(k)].f.setZero();
+      ps[static_cast<std::size_t>(k)].t.setZero();
+    }
+  }
+  /// Gravity, the last term of every particle's force sum.
+  void add_gravity_to_all() {
+    if constexpr (kUseGravity) {
+      auto& ps = s_.particles;
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+      for (std::ptrdiff_t k = 0; k < particle_count(); ++k)
+        add_gravity(ps[static_cast<std::size_t>(k)].f, ps[static_cast<std::size_t>(k)]);
+    }
+  }
 
   /// One thread: the candidates in batches (stepper.h head); in candidate order
   /// each touching contact is opened, evaluated, booked and added to its
@@ -282,10 +300,7 @@ class Stepper {
   /// order, then gravity.
   void evaluate_serially(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
-    for (Particle& p : ps) {
-      p.f.setZero();
-      p.t.setZero();
-    }
+    clear_forces();
     long pairs = 0, walls = 0;
     Batch& batch = batches_[0];
     for (std::size_t k0 = 0; k0 < candidates_.size(); k0 += kBatch) {
@@ -311,8 +326,7 @@ class Stepper {
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
     book_.end_broken(time);
-    if constexpr (kUseGravity)
-      for (Particle& p : ps) add_gravity(p.f, p);
+    add_gravity_to_all();
   }
 
   /// Stages 1 and 2 (stepper.h head) for the candidates [k0, k0 + kBatch): the
@@ -335,11 +349,7 @@ class Stepper {
   void evaluate_in_parallel(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
     const bool keep_all = kUseLedger || want_samples;  // every outcome kept for the sums in candidate order
-#pragma omp parallel for schedule(static) num_threads(threads_)
-    for (std::ptrdiff_t q = 0; q < particle_count(); ++q) {
-      ps[static_cast<std::size_t>(q)].f.setZero();
-      ps[static_cast<std::size_t>(q)].t.setZero();
-    }
+    clear_forces();
 
     // 1. each range of candidates by one thread, in batches; new contacts
     //    evaluated on a fresh record and noted
@@ -420,10 +430,7 @@ class Stepper {
       pp.f = f;
       pp.t = t;
     }
-    if constexpr (kUseGravity) {
-#pragma omp parallel for schedule(static) num_threads(threads_)
-      for (std::ptrdiff_t q = 0; q < particle_count(); ++q) add_gravity(ps[static_cast<std::size_t>(q)].f, ps[static_cast<std::size_t>(q)]);
-    }
+    add_gravity_to_all();
   }
 
   /// After a neighbour-list build: the candidates, each with the record it
@@ -523,16 +530,6 @@ class Stepper {
                             (kUseRotation && !wall) ? pj->w : zero);
     p.nr = pp.normal.evaluate(p.frame.overlap, c.r_eff, c.m_eff, p.cv.vn);
     p.ts = model_.stiffness(pp.normal, p.nr, pp.tangential);
-  }
-
-  /// Evaluate the contact (normal slot, then tangential model) into its
-  /// outcome, then settle its record (thread-safe: writes `rec`, `out`, `sample`).
-  void interact(const Candidate& c, const ContactFrame& frame, typename Book::Record& rec, bool update_history,
-                Outcome& out, ContactSample* sample) {
-    Prepared p;
-    p.frame = frame;
-    prepare(c, p);
-    finish(c, p, rec, update_history, out, sample);
   }
 
   /// The tangential model on the contact's history, the outcome, and its
