@@ -336,6 +336,27 @@ class ContactBook {
     }
   }
 
+  /// book_viscous for a host whose threads each evaluated their own records:
+  /// slots_of(r, visit) calls visit(slot) for every open record thread r
+  /// evaluated (all threads together: every open record once). Each record's
+  /// step runs on that thread; the increments add up in order of first touch,
+  /// as in book_viscous.
+  template <class SlotsOf>
+  void book_viscous_by(bool setup, int threads, SlotsOf&& slots_of) {
+    if constexpr (kUseLedger) {
+      viscous_by_slot_.resize(records_.size());
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+      for (int r = 0; r < threads; ++r)
+        slots_of(r, [&](std::int32_t slot) { viscous_by_slot_[static_cast<std::size_t>(slot)] = viscous_step(at(slot)); });
+      if (!setup)
+        for (const std::int32_t slot : open_) add_viscous(viscous_by_slot_[static_cast<std::size_t>(slot)]);
+    } else {
+      (void)setup;
+      (void)threads;
+      (void)slots_of;
+    }
+  }
+
   /// Kinetic, gravitational and spring energies of the full step.
   void update_state_energy() {
     if constexpr (!kUseLedger) return;
@@ -442,6 +463,7 @@ class ContactBook {
   std::vector<Record> records_;                            // by slot
   std::vector<long> seen_;                                 // by slot: the pass that last evaluated it
   std::vector<std::pair<double, double>> viscous_increments_;  // by open record: this step's trapezoids
+  std::vector<std::pair<double, double>> viscous_by_slot_;     // by slot: this step's trapezoids (book_viscous_by)
   std::vector<std::int32_t> free_;                         // slots of closed records, reused last-in first-out
   std::vector<std::int32_t> open_;                         // slots of the open records, in order of first touch
   std::unordered_map<std::uint64_t, std::int32_t> keyed_;  // (i, j) -> slot, for `touch` only

@@ -21,14 +21,18 @@
 //      one-thread pass does, and adds each force at once to the particles only
 //      its own range touches (their sums start at zero and take their contacts
 //      in candidate order, as with one thread); a contact's evaluation writes
-//      its own record and, when a particle is shared with another range or the
-//      sums below need it, its own outcome slot; a new contact is evaluated on
-//      a fresh record (the state opening gives it) and noted;
+//      its own record, its ledger terms and, when a particle is shared with
+//      another range, its own outcome slot; a new contact is evaluated on a
+//      fresh record (the state opening gives it) and noted; then the threads
+//      take turns in range order (`omp ordered`) to add their range's ledger
+//      terms and samples to the book, so those sums run in candidate order and
+//      each thread reads what it wrote, while the later ranges still evaluate;
 //   2. one serial pass in candidate order opens the records of the new
-//      contacts (episodes in a fixed order), moves their evaluation in, and
-//      sums the ledger terms and the samples;
+//      contacts (episodes in a fixed order) and moves their evaluation in;
 //   3. each shared particle sums its contacts' outcomes in candidate order
 //      (pairs by (i, j), then walls); then every particle adds gravity.
+// The ledger's viscous step after the second half kick runs each record on the
+// thread of its candidate's range, and adds up in order of first touch.
 // No floating-point sum depends on how the work is split among threads. One
 // thread makes a single pass instead (evaluate_serially): each contact in
 // candidate order is opened if new, evaluated, booked and added to its two
@@ -119,14 +123,13 @@ class Stepper {
   static constexpr std::size_t kBatch = 32;
   using Batch = std::array<Prepared, kBatch>;
   enum : std::uint8_t { kApart = 0, kTouching = 1 };
-  struct NoIncrement {};
-  /// What an evaluated contact applies, kept until its particles sum it.
+  /// What an evaluated contact applies, kept until a shared particle sums it.
   struct Outcome {
     Vec3 force = Vec3::Zero();  // on i (minus on j)
     Vec3 torque_i = Vec3::Zero();
     Vec3 torque_j = Vec3::Zero();
-    [[no_unique_address]] std::conditional_t<kUseLedger, typename Book::LedgerIncrement, NoIncrement> ledger;
   };
+  using Increment = typename Book::LedgerIncrement;
 
  public:
   Stepper(Scene& scene, const T& model)
@@ -138,7 +141,7 @@ class Stepper {
     compute_kicks();
     compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0));
     if constexpr (kUseLedger) {
-      book_.book_viscous(/*setup=*/true);
+      book_viscous(/*setup=*/true);
       book_.update_state_energy();
     }
     book_.publish(observer, 0);
@@ -150,7 +153,7 @@ class Stepper {
       compute_forces(/*update_history=*/true, static_cast<double>(step) * dt, observer.wants_contacts(step));
       final_integrate();
       if constexpr (kUseLedger) {
-        book_.book_viscous(/*setup=*/false);
+        book_viscous(/*setup=*/false);
         book_.update_state_energy();
       }
       book_.publish(observer, step);
@@ -312,8 +315,8 @@ class Stepper {
         ++(c.j < 0 ? walls : pairs);
         book_.mark(c.slot, p.frame.overlap);
         Outcome o;
-        finish(c, p, book_.at(c.slot), update_history, o, want_samples ? &samples_[p.k] : nullptr);
-        if constexpr (kUseLedger) book_.add(o.ledger);
+        const Increment inc = finish(c, p, book_.at(c.slot), update_history, o, want_samples ? &samples_[p.k] : nullptr);
+        if constexpr (kUseLedger) book_.add(inc);
         if (want_samples) book_.add_sample(samples_[p.k]);
         Particle& pi = ps[c.i];
         add_to_i(pi.f, pi.t, o);
@@ -348,14 +351,14 @@ class Stepper {
   /// Several threads: the three phases of the file's head.
   void evaluate_in_parallel(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
-    const bool keep_all = kUseLedger || want_samples;  // every outcome kept for the sums in candidate order
     clear_forces();
 
     // 1. each range of candidates by one thread, in batches; new contacts
-    //    evaluated on a fresh record and noted
+    //    evaluated on a fresh record and noted; then, the ranges in order, the
+    //    range's ledger terms and samples added by its own thread
     long pairs = 0, walls = 0;
     for (auto& f : fresh_) f.clear();
-#pragma omp parallel for schedule(static, 1) num_threads(threads_) reduction(+ : pairs, walls)
+#pragma omp parallel for ordered schedule(static, 1) num_threads(threads_) reduction(+ : pairs, walls)
     for (int r = 0; r < threads_; ++r) {
       std::vector<Fresh>& fresh = fresh_[static_cast<std::size_t>(r)];
       Batch& batch = batches_[static_cast<std::size_t>(r)];
@@ -370,42 +373,39 @@ class Stepper {
           ContactSample* sample = want_samples ? &samples_[p.k] : nullptr;
           ++(c.j < 0 ? walls : pairs);
           Outcome o;
+          Increment inc;
           if (book_.holds(c.slot, c.i, c.j)) {
             book_.mark(c.slot, p.frame.overlap);
-            finish(c, p, book_.at(c.slot), update_history, o, sample);
+            inc = finish(c, p, book_.at(c.slot), update_history, o, sample);
           } else {
             Fresh& nf = fresh.emplace_back();
             nf.k = p.k;
             nf.rec.episode = Book::kNoEpisode;
             nf.overlap = p.frame.overlap;
             nf.f_normal = p.nr.f_total;
-            finish(c, p, nf.rec, update_history, o, sample);
+            inc = finish(c, p, nf.rec, update_history, o, sample);
           }
           state_[p.k] = kTouching;
+          if constexpr (kUseLedger) increments_[p.k] = inc;
           const bool own_i = owner_[c.i] == r;
           const bool own_j = c.j < 0 || owner_[static_cast<std::size_t>(c.j)] == r;
-          if (keep_all || !own_i || !own_j) outcome_[p.k] = o;
+          if (!own_i || !own_j) outcome_[p.k] = o;
           if (own_i) add_to_i(ps[c.i].f, ps[c.i].t, o);
           if (c.j >= 0 && own_j) add_to_j(ps[static_cast<std::size_t>(c.j)].f, ps[static_cast<std::size_t>(c.j)].t, o);
         }
       }
+#pragma omp ordered
+      add_range_in_order(r, want_samples);
     }
 
     // 2. in candidate order (the ranges in order, each in order): new contacts
-    //    open their record, the ledger and the samples add up
+    //    open their record
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
     for (std::vector<Fresh>& list : fresh_) {
       for (const Fresh& nf : list) {
         Candidate& c = candidates_[nf.k];
         c.slot = book_.open_evaluated(c.i, c.j, time, update_history, nf.rec, nf.overlap, nf.f_normal);
-      }
-    }
-    if (keep_all) {
-      for (std::size_t k = 0; k < candidates_.size(); ++k) {
-        if (state_[k] == kApart) continue;
-        if constexpr (kUseLedger) book_.add(outcome_[k].ledger);
-        if (want_samples) book_.add_sample(samples_[k]);
       }
     }
     book_.end_broken(time);
@@ -433,6 +433,32 @@ class Stepper {
     add_gravity_to_all();
   }
 
+  /// Range r's ledger terms and samples into the book, in candidate order (the
+  /// ranges take turns in order, so the sums run in candidate order throughout).
+  void add_range_in_order(int r, bool want_samples) {
+    if (!kUseLedger && !want_samples) return;
+    const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
+    for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < end; ++k) {
+      if (state_[k] == kApart) continue;
+      if constexpr (kUseLedger) book_.add(increments_[k]);
+      if (want_samples) book_.add_sample(samples_[k]);
+    }
+  }
+
+  /// The viscous ledger of the step: with threads, each record's viscous step
+  /// on the thread of its candidate's range (the thread that wrote it).
+  void book_viscous(bool setup) {
+    if (threads_ == 1) {
+      book_.book_viscous(setup);
+      return;
+    }
+    book_.book_viscous_by(setup, threads_, [&](int r, auto&& visit) {
+      const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
+      for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < end; ++k)
+        if (state_[k] == kTouching) visit(candidates_[k].slot);
+    });
+  }
+
   /// After a neighbour-list build: the candidates, each with the record it
   /// already has, and each particle's candidates in candidate order.
   void attach_candidates() {
@@ -457,6 +483,7 @@ class Stepper {
     const std::size_t nc = candidates_.size();
     state_.assign(nc, kApart);
     outcome_.resize(nc);
+    if constexpr (kUseLedger) increments_.resize(nc);
     fresh_.resize(static_cast<std::size_t>(threads_));
     // the ranges: equal shares of the candidates, cut at whole batches
     range_start_.assign(static_cast<std::size_t>(threads_) + 1, nc);
@@ -534,8 +561,8 @@ class Stepper {
 
   /// The tangential model on the contact's history, the outcome, and its
   /// record settled (thread-safe: writes `rec`, `out`, `sample`).
-  DEMV_INLINE void finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history, Outcome& out,
-              ContactSample* sample) {
+  DEMV_INLINE Increment finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history,
+                               Outcome& out, ContactSample* sample) {
     const bool wall = c.j < 0;
     const ContactFrame& frame = p.frame;
     const ContactArms& arms = p.arms;
@@ -552,12 +579,9 @@ class Stepper {
       out.torque_i = arms.torque_i * tor;
       if (!wall) out.torque_j = arms.torque_j * tor;
     }
-    if constexpr (kUseLedger) {
-      out.ledger = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
-    } else {
-      book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
-    }
+    const Increment inc = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
     if (sample) *sample = book_.sample(c.i, c.j, frame, nr, to);
+    return inc;
   }
 
   Scene& s_;
@@ -569,7 +593,8 @@ class Stepper {
   std::vector<Kick> kicks_;            // by particle
   std::vector<Batch> batches_;          // by thread: the touching contacts of its batch
   std::vector<std::uint8_t> state_;     // by candidate, this pass
-  std::vector<Outcome> outcome_;        // by candidate, this pass
+  std::vector<Outcome> outcome_;        // by candidate, this pass: the contacts of shared particles
+  std::vector<Increment> increments_;   // by candidate, this pass: ledger terms (threads, ledger on)
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
   std::vector<std::size_t> range_start_;      // range r of the threaded pass: [start[r], start[r + 1])
   std::vector<int> owner_;                    // by particle: the range whose candidates alone touch it
