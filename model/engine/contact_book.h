@@ -275,6 +275,14 @@ class ContactBook {
     add_sample(sample(i, j, frame, nr, to));
   }
 
+  /// end_broken for a host that knows how many distinct open records it
+  /// evaluated in this pass: when that is every open record, none has separated
+  /// and the records are not scanned.
+  void end_broken(double time, std::size_t evaluated) {
+    if (evaluated == open_.size()) return;
+    end_broken(time);
+  }
+
   /// Contacts not evaluated in this pass have separated: their history is
   /// dropped, the spring energy it held booked as lost_at_separation.
   /// Particle velocities are those of the force evaluation (half step).

@@ -328,7 +328,7 @@ class Stepper {
     }
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
-    book_.end_broken(time);
+    book_.end_broken(time, static_cast<std::size_t>(pairs + walls));  // one record per touching candidate
     add_gravity_to_all();
   }
 
@@ -408,7 +408,7 @@ class Stepper {
         c.slot = book_.open_evaluated(c.i, c.j, time, update_history, nf.rec, nf.overlap, nf.f_normal);
       }
     }
-    book_.end_broken(time);
+    book_.end_broken(time, static_cast<std::size_t>(pairs + walls));  // one record per touching candidate
 
     // 3. each shared particle sums its contacts in candidate order; gravity last
     const auto n_shared = static_cast<std::ptrdiff_t>(shared_.size());
