@@ -460,7 +460,7 @@ class Stepper {
   }
 
   /// After a neighbour-list build: the candidates, each with the record it
-  /// already has, and each particle's candidates in candidate order.
+  /// already has; with threads, the ranges and the shared particles' candidates.
   void attach_candidates() {
     std::unordered_map<std::uint64_t, std::int32_t> open;
     open.reserve(2 * candidates_.size() + 16);
@@ -485,13 +485,20 @@ class Stepper {
     outcome_.resize(nc);
     if constexpr (kUseLedger) increments_.resize(nc);
     fresh_.resize(static_cast<std::size_t>(threads_));
-    // the ranges: equal shares of the candidates, cut at whole batches
+    plan_ranges();
+    index_shared();
+  }
+
+  /// The threaded pass's ranges, equal shares of the candidates cut at whole
+  /// batches, and each particle's owner: the one range whose candidates touch
+  /// it, or kShared.
+  void plan_ranges() {
+    const std::size_t nc = candidates_.size();
     range_start_.assign(static_cast<std::size_t>(threads_) + 1, nc);
     for (int r = 0; r < threads_; ++r) {
       const std::size_t share = nc * static_cast<std::size_t>(r) / static_cast<std::size_t>(threads_);
       range_start_[static_cast<std::size_t>(r)] = std::min(nc, (share + kBatch - 1) / kBatch * kBatch);
     }
-    // each particle's owner: the one range whose candidates touch it, or shared
     owner_.assign(s_.particles.size(), kUntouched);
     const auto own = [&](std::size_t p, int r) { owner_[p] = owner_[p] == kUntouched || owner_[p] == r ? r : kShared; };
     for (int r = 0; r < threads_; ++r) {
@@ -500,7 +507,12 @@ class Stepper {
         if (candidates_[k].j >= 0) own(static_cast<std::size_t>(candidates_[k].j), r);
       }
     }
-    // the shared particles' candidates, each particle's in candidate order
+  }
+
+  /// The shared particles, and each one's candidates in candidate order
+  /// (incidence_: candidate k << 1, | 1 where the particle is its j).
+  void index_shared() {
+    const std::size_t nc = candidates_.size();
     shared_.clear();
     std::vector<std::int32_t> shared_index(s_.particles.size(), -1);
     for (std::size_t p = 0; p < s_.particles.size(); ++p) {
