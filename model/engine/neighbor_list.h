@@ -32,12 +32,23 @@ class NeighborList {
   explicit NeighborList(double skin) : skin_(skin) {}
 
   /// Rebuilds when needed; true if it did.
-  bool update(const Scene& s) {
-    if (!built_ || moved_beyond_half_skin(s)) {
+  bool update(const Scene& s) { return update(s, built_ && moved_beyond_half_skin(s)); }
+  /// The same, for a host that has asked moved_beyond_half_skin(i, ...) of
+  /// every particle at its current position: `moved`, the answer for any.
+  bool update(const Scene& s, bool moved) {
+    if (!built_ || moved) {
       build(s);
       return true;
     }
     return false;
+  }
+
+  /// Particle i at x has moved more than half the skin since the last build
+  /// (true before the first).
+  bool moved_beyond_half_skin(std::size_t i, const Vec3& x, const Domain& domain) const {
+    if (!built_) return true;
+    const double limit2 = 0.25 * skin_ * skin_;
+    return domain.nearest(x - x_built_[i]).squaredNorm() > limit2;
   }
 
   const std::vector<std::pair<std::size_t, std::size_t>>& pairs() const { return pairs_; }
@@ -47,14 +58,12 @@ class NeighborList {
 
  private:
   bool moved_beyond_half_skin(const Scene& s) const {
-    const double limit2 = 0.25 * skin_ * skin_;
     const auto n = static_cast<std::ptrdiff_t>(s.particles.size());
     const int threads = std::max(1, s.threads);
     bool moved = false;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : moved)
     for (std::ptrdiff_t i = 0; i < n; ++i)
-      moved = moved || s.domain.nearest(s.particles[static_cast<std::size_t>(i)].x - x_built_[static_cast<std::size_t>(i)])
-                               .squaredNorm() > limit2;
+      moved = moved || moved_beyond_half_skin(static_cast<std::size_t>(i), s.particles[static_cast<std::size_t>(i)].x, s.domain);
     return moved;
   }
 

@@ -2,9 +2,13 @@
 //
 // Velocity Verlet as LIGGGHTS/LAMMPS `fix nve/sphere` (MODEL.md §6):
 //   v += dt/2 f/m;  x += dt v;  w += dt/2 t/(0.4 m R^2)      (initial_integrate)
-//   forces at x(t+dt) from the half-step velocities             (pair, walls, gravity)
-//   v += dt/2 f/m;  w += dt/2 t/(0.4 m R^2)                     (final_integrate)
+//   forces at x(t+dt) from the half-step velocities             (compute_forces: pairs, walls)
+//   f += m g;  v += dt/2 f/m;  w += dt/2 t/(0.4 m R^2)          (final_integrate)
 // The set-up evaluation at t = 0 computes forces without advancing the history.
+// Each integration step is one pass over the particles: initial_integrate also
+// keeps them in the domain, zeroes the force sums and asks the neighbour list
+// whether one has moved beyond half the skin; gravity, the last term of every
+// force sum, is added where the second half kick reads it.
 //
 // Energy ledger (MODEL.md §5), when compiled in:
 //   viscous power P(t) = -F_visc(t) . v_c(t) is evaluated after final_integrate,
@@ -139,7 +143,9 @@ class Stepper {
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
     compute_kicks();
-    compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0));
+    clear_forces();
+    compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0), /*moved=*/false);
+    add_gravity_to_all();
     if constexpr (kUseLedger) {
       book_viscous(/*setup=*/true);
       book_.update_state_energy();
@@ -148,9 +154,8 @@ class Stepper {
     double contacts_sum = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     for (long step = 1; step <= s_.steps; ++step) {
-      initial_integrate();
-      keep_in_domain(step);
-      compute_forces(/*update_history=*/true, static_cast<double>(step) * dt, observer.wants_contacts(step));
+      const bool moved = initial_integrate(step);
+      compute_forces(/*update_history=*/true, static_cast<double>(step) * dt, observer.wants_contacts(step), moved);
       final_integrate();
       if constexpr (kUseLedger) {
         book_viscous(/*setup=*/false);
@@ -189,30 +194,37 @@ class Stepper {
     }
   }
 
-  void initial_integrate() {
+  /// The first half kick and the drift, in one pass over the particles that
+  /// also keeps them in the domain (periodic axes: back into the box; bounded
+  /// axes: leaving is an error, thrown after the pass), zeroes their force sums
+  /// for the pass to come, and tells whether one has moved more than half the
+  /// neighbour skin since the last build (the list is rebuilt then).
+  bool initial_integrate(long step) {
+    const bool bounded = s_.domain.bounded;
+    bool out = false, moved = false;
     auto& ps = s_.particles;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(|| : out, moved)
     for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
       Particle& p = ps[static_cast<std::size_t>(k)];
       const Kick& kick = kicks_[static_cast<std::size_t>(k)];
       p.v += kick.v * p.f;
       p.x += s_.dt * p.v;
       if constexpr (kUseRotation) p.w += kick.w * p.t;
+      if (bounded) {
+        if constexpr (kUsePeriodic) s_.domain.wrap(p.x);
+        out = out || s_.domain.outside(p.x) >= 0;
+      }
+      p.f.setZero();
+      p.t.setZero();
+      moved = moved || neighbors_.moved_beyond_half_skin(static_cast<std::size_t>(k), p.x, s_.domain);
     }
+    if (out) throw_left_domain(step);
+    return moved;
   }
 
-  /// Periodic axes: back into the box; bounded axes: leaving is an error.
-  void keep_in_domain(long step) {
-    if (!s_.domain.bounded) return;
-    bool out = false;
-    auto& ps = s_.particles;
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1) reduction(|| : out)
-    for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
-      Particle& p = ps[static_cast<std::size_t>(k)];
-      if constexpr (kUsePeriodic) s_.domain.wrap(p.x);
-      out = out || s_.domain.outside(p.x) >= 0;
-    }
-    if (!out) return;
+  /// The error for the first particle (by index) outside the bounded axes.
+  [[noreturn]] void throw_left_domain(long step) const {
+    const auto& ps = s_.particles;
     for (const Particle& p : ps) {  // the first particle outside, by index
       if (const int k = s_.domain.outside(p.x); k >= 0)
         throw std::runtime_error("particle " + std::to_string(p.id) + " left the domain through its " +
@@ -220,14 +232,17 @@ class Stepper {
                                  std::string(1, static_cast<char>('x' + k)) + " face at step " + std::to_string(step) +
                                  " (t = " + std::to_string(static_cast<double>(step) * s_.dt) + " s)");
     }
+    throw std::logic_error("throw_left_domain: no particle is outside the domain");
   }
 
+  /// Gravity, the last term of every particle's force sum, then the second half kick.
   void final_integrate() {
     auto& ps = s_.particles;
 #pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
     for (std::ptrdiff_t k = 0; k < particle_count(); ++k) {
       Particle& p = ps[static_cast<std::size_t>(k)];
       const Kick& kick = kicks_[static_cast<std::size_t>(k)];
+      add_gravity(p.f, p);
       p.v += kick.v * p.f;
       if constexpr (kUseRotation) p.w += kick.w * p.t;
     }
@@ -253,9 +268,11 @@ class Stepper {
     return true;
   }
 
-  void compute_forces(bool update_history, double time, bool want_samples) {
+  /// The force pass on particles whose force sums are zero; gravity is the
+  /// caller's (the set-up adds it after, a step in final_integrate).
+  void compute_forces(bool update_history, double time, bool want_samples, bool moved) {
     book_.begin_pass();
-    if (neighbors_.update(s_)) attach_candidates();
+    if (neighbors_.update(s_, moved)) attach_candidates();
     if (want_samples) samples_.resize(candidates_.size());
     if (threads_ == 1) {
       evaluate_serially(update_history, time, want_samples);
@@ -303,7 +320,6 @@ class Stepper {
   /// order, then gravity.
   void evaluate_serially(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
-    clear_forces();
     long pairs = 0, walls = 0;
     Batch& batch = batches_[0];
     for (std::size_t k0 = 0; k0 < candidates_.size(); k0 += kBatch) {
@@ -329,7 +345,6 @@ class Stepper {
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
     book_.end_broken(time, static_cast<std::size_t>(pairs + walls));  // one record per touching candidate
-    add_gravity_to_all();
   }
 
   /// Stages 1 and 2 (stepper.h head) for the candidates [k0, k0 + kBatch): the
@@ -351,7 +366,6 @@ class Stepper {
   /// Several threads: the three phases of the file's head.
   void evaluate_in_parallel(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
-    clear_forces();
 
     // 1. each range of candidates by one thread, in batches; new contacts
     //    evaluated on a fresh record and noted; then, the ranges in order, the
@@ -430,7 +444,6 @@ class Stepper {
       pp.f = f;
       pp.t = t;
     }
-    add_gravity_to_all();
   }
 
   /// Range r's ledger terms and samples into the book, in candidate order (the
