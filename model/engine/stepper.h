@@ -38,7 +38,8 @@
 // The ledger's viscous step after the second half kick runs each record on the
 // thread of its candidate's range, and adds up in order of first touch.
 // No floating-point sum depends on how the work is split among threads. One
-// thread makes a single pass instead (evaluate_serially): each contact in
+// thread, and the set-up evaluation (where every contact is new, so the fresh
+// records would hold them all a second time), make a single pass instead (evaluate_serially): each contact in
 // candidate order is opened if new, evaluated, booked and added to its two
 // particles at once, which are the same operations in the same order.
 //
@@ -96,6 +97,7 @@ class Stepper {
     std::uint32_t i = 0;
     std::int32_t j = 0;
     std::int32_t slot = Book::kNoRecord;  // its record in the book while it touches
+    std::int32_t outcome = -1;  // threads: its entry of outcome_ when it touches a shared particle
     double r_eff = 0.0;  // R*: R_i R_j / (R_i + R_j), R_i for a wall
     double m_eff = 0.0;  // m*: m_i m_j / (m_i + m_j), m_i for a wall
   };
@@ -274,7 +276,7 @@ class Stepper {
     book_.begin_pass();
     if (neighbors_.update(s_, moved)) attach_candidates();
     if (want_samples) samples_.resize(candidates_.size());
-    if (threads_ == 1) {
+    if (threads_ == 1 || !update_history) {  // the set-up: every contact new, none worth a thread's fresh list
       evaluate_serially(update_history, time, want_samples);
     } else {
       evaluate_in_parallel(update_history, time, want_samples);
@@ -400,10 +402,10 @@ class Stepper {
             inc = finish(c, p, nf.rec, update_history, o, sample);
           }
           state_[p.k] = kTouching;
-          if constexpr (kUseLedger) increments_[p.k] = inc;
+          if constexpr (kUseLedger) increments_[static_cast<std::size_t>(r)].push_back(inc);
           const bool own_i = owner_[c.i] == r;
           const bool own_j = c.j < 0 || owner_[static_cast<std::size_t>(c.j)] == r;
-          if (!own_i || !own_j) outcome_[p.k] = o;
+          if (!own_i || !own_j) outcome_[static_cast<std::size_t>(c.outcome)] = o;
           if (own_i) add_to_i(ps[c.i].f, ps[c.i].t, o);
           if (c.j >= 0 && own_j) add_to_j(ps[static_cast<std::size_t>(c.j)].f, ps[static_cast<std::size_t>(c.j)].t, o);
         }
@@ -434,10 +436,11 @@ class Stepper {
         const std::uint32_t code = incidence_[e];
         const std::size_t k = code >> 1;
         if (state_[k] != kTouching) continue;
+        const Outcome& o = outcome_[static_cast<std::size_t>(candidates_[k].outcome)];
         if ((code & 1u) == 0u) {
-          add_to_i(f, t, outcome_[k]);
+          add_to_i(f, t, o);
         } else {
-          add_to_j(f, t, outcome_[k]);
+          add_to_j(f, t, o);
         }
       }
       Particle& pp = ps[shared_[static_cast<std::size_t>(q)]];
@@ -449,19 +452,21 @@ class Stepper {
   /// Range r's ledger terms and samples into the book, in candidate order (the
   /// ranges take turns in order, so the sums run in candidate order throughout).
   void add_range_in_order(int r, bool want_samples) {
-    if (!kUseLedger && !want_samples) return;
-    const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
-    for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < end; ++k) {
-      if (state_[k] == kApart) continue;
-      if constexpr (kUseLedger) book_.add(increments_[k]);
-      if (want_samples) book_.add_sample(samples_[k]);
+    if constexpr (kUseLedger) {
+      std::vector<Increment>& incs = increments_[static_cast<std::size_t>(r)];
+      for (const Increment& inc : incs) book_.add(inc);  // noted in candidate order
+      incs.clear();
     }
+    if (!want_samples) return;
+    const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
+    for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < end; ++k)
+      if (state_[k] != kApart) book_.add_sample(samples_[k]);
   }
 
   /// The viscous ledger of the step: with threads, each record's viscous step
   /// on the thread of its candidate's range (the thread that wrote it).
   void book_viscous(bool setup) {
-    if (threads_ == 1) {
+    if (threads_ == 1 || setup) {  // after evaluate_serially
       book_.book_viscous(setup);
       return;
     }
@@ -495,8 +500,7 @@ class Stepper {
     if (threads_ == 1) return;  // evaluate_serially needs no more
     const std::size_t nc = candidates_.size();
     state_.assign(nc, kApart);
-    outcome_.resize(nc);
-    if constexpr (kUseLedger) increments_.resize(nc);
+    if constexpr (kUseLedger) increments_.resize(static_cast<std::size_t>(threads_));
     fresh_.resize(static_cast<std::size_t>(threads_));
     plan_ranges();
     index_shared();
@@ -522,8 +526,9 @@ class Stepper {
     }
   }
 
-  /// The shared particles, and each one's candidates in candidate order
-  /// (incidence_: candidate k << 1, | 1 where the particle is its j).
+  /// The shared particles, each one's candidates in candidate order
+  /// (incidence_: candidate k << 1, | 1 where the particle is its j), and an
+  /// outcome entry for each candidate that touches one.
   void index_shared() {
     const std::size_t nc = candidates_.size();
     shared_.clear();
@@ -545,11 +550,15 @@ class Stepper {
     const auto note = [&](std::size_t p, std::uint32_t code) {
       if (shared_index[p] >= 0) incidence_[fill[static_cast<std::size_t>(shared_index[p])]++] = code;
     };
+    std::int32_t outcomes = 0;  // an outcome entry for each candidate touching a shared particle
     for (std::size_t k = 0; k < nc; ++k) {
-      const Candidate& c = candidates_[k];
+      Candidate& c = candidates_[k];
+      const bool shared_j = c.j >= 0 && shared_index[static_cast<std::size_t>(c.j)] >= 0;
+      c.outcome = shared_index[c.i] >= 0 || shared_j ? outcomes++ : -1;
       note(c.i, static_cast<std::uint32_t>(k << 1));
       if (c.j >= 0) note(static_cast<std::size_t>(c.j), static_cast<std::uint32_t>((k << 1) | 1u));
     }
+    outcome_.resize(static_cast<std::size_t>(outcomes));
   }
 
   /// Candidate (i, j) with its record slot and its pair's R* and m*.
@@ -559,7 +568,7 @@ class Stepper {
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
     const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
     const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
-    return {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), slot, r_eff, m_eff};
+    return {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), slot, -1, r_eff, m_eff};
   }
 
   const PairParameters& parameters(const Candidate& c) const {
@@ -618,8 +627,8 @@ class Stepper {
   std::vector<Kick> kicks_;            // by particle
   std::vector<Batch> batches_;          // by thread: the touching contacts of its batch
   std::vector<std::uint8_t> state_;     // by candidate, this pass
-  std::vector<Outcome> outcome_;        // by candidate, this pass: the contacts of shared particles
-  std::vector<Increment> increments_;   // by candidate, this pass: ledger terms (threads, ledger on)
+  std::vector<Outcome> outcome_;        // by Candidate::outcome, this pass: the contacts of shared particles
+  std::vector<std::vector<Increment>> increments_;  // by range, in candidate order: this pass's ledger terms
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
   std::vector<std::size_t> range_start_;      // range r of the threaded pass: [start[r], start[r + 1])
   std::vector<int> owner_;                    // by particle: the range whose candidates alone touch it
