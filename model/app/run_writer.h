@@ -41,6 +41,9 @@ class RunWriter : public StepObserver {
   RunWriter(std::filesystem::path dir, long every, bool energy, bool contacts = true, bool trajectory = true);
   void on_step(const StepView& view) override;
   bool wants_contacts(long step) const override { return contacts_on_ && step % every_ == 0; }
+  bool wants_particles(long step) const override {
+    return step == final_step_ || (trajectory_on_ && step % every_ == 0);
+  }
   /// final.csv: every particle at step `last_step` (output.final).
   void keep_final(long last_step);
   /// Writes summary.json and renames every file into place.

@@ -31,6 +31,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -381,11 +382,14 @@ class ContactBook {
     ledger_.pe_tangential = pe_tangential_pass_;
   }
 
-  void publish(StepObserver& observer, long step) const {
+  void publish(StepObserver& observer, long step) const { publish(observer, step, s_.particles); }
+  /// The same with the particles a host shows (in input order; empty when the
+  /// observer does not read them at this step: StepObserver::wants_particles).
+  void publish(StepObserver& observer, long step, std::span<const Particle> particles) const {
     StepView view;
     view.step = step;
     view.time = static_cast<double>(step) * s_.dt;
-    view.particles = s_.particles;
+    view.particles = particles;
     view.contacts = samples_;
     view.ledger = kUseLedger ? &ledger_ : nullptr;
     observer.on_step(view);

@@ -36,7 +36,7 @@ struct ContactEpisode {
 struct StepView {
   long step = 0;
   double time = 0.0;
-  std::span<const Particle> particles;
+  std::span<const Particle> particles;  // in input order; empty where wants_particles(step) is false
   std::span<const ContactSample> contacts;
   const EnergyLedger* ledger = nullptr;  // null when the ledger is compiled out
 };
@@ -47,6 +47,13 @@ class StepObserver {
   virtual void on_step(const StepView& view) = 0;
   /// Whether on_step of `step` reads the contact samples (else the engine skips them).
   virtual bool wants_contacts(long step) const {
+    (void)step;
+    return true;
+  }
+  /// Whether on_step of `step` reads the particles: an engine that keeps them
+  /// in another order in memory (cell_order.h) copies them into input order
+  /// only for such steps, and shows none on the others.
+  virtual bool wants_particles(long step) const {
     (void)step;
     return true;
   }

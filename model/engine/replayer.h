@@ -142,17 +142,23 @@ class Replayer {
     return sphere_plane_frame(ps[i].x, ps[i].radius, w.point, w.normal);
   }
 
-  /// The touching pairs (sorted, as the stepper visits them), then the wall contacts
-  /// (by particle, then wall); the wall forces and torques on every particle.
+  /// The touching pairs (sorted by case order; each pair's i the smaller id, as
+  /// the stepper has it), then the wall contacts (by particle, then wall); the
+  /// wall forces and torques on every particle.
   void gather_contacts(const ReplayStep& d) {
     const std::size_t np = s_.particles.size();
     contacts_.clear();
     std::map<std::pair<std::size_t, std::size_t>, Vec3> pairs;
+    const auto first = [&](std::size_t a, std::size_t b) {
+      const int ia = s_.particles[a].id, ib = s_.particles[b].id;
+      return ia != ib ? ia < ib : a < b;
+    };
     for (const ReplayStep::Pair& q : d.pairs) {
-      const auto key = q.a < q.b ? std::make_pair(q.a, q.b) : std::make_pair(q.b, q.a);
+      const bool ab = first(q.a, q.b);
+      const auto key = ab ? std::make_pair(q.a, q.b) : std::make_pair(q.b, q.a);
       if (pairs.count(key)) continue;
       if (frame_of(key.first, static_cast<long>(key.second)).overlap <= 0.0) continue;
-      pairs[key] = q.a < q.b ? q.shear : Vec3(-q.shear);
+      pairs[key] = ab ? q.shear : Vec3(-q.shear);
     }
     for (const auto& [key, shear] : pairs) {
       Contact c;

@@ -55,6 +55,16 @@
 // divisions, which a single pass over a long chain of dependent ones cannot;
 // the arithmetic of each contact and the order of every sum are unchanged.
 //
+// Memory order: for the run the particles are kept in cell order
+// (cell_order.h), which depends on their positions and ids alone, and put
+// back in input order at its end; the observer sees them in input order. A
+// pair's candidate has as i the particle of smaller id, and the candidates
+// and every sum over particles follow the memory order, so the loop walks
+// memory nearly in sequence and a run does not depend on the order in which
+// the case lists its particles: listed in any order, they give bitwise the
+// same run. (Two spheres, or three with two contacts, give the results of
+// any order: a + b = b + a in floating point.)
+//
 // Template parameters: the tangential model T (its history size and arms) and
 // the feature set F (features.h); what F leaves out is not compiled.
 #pragma once
@@ -75,6 +85,7 @@
 #include "../kernel/normal_force.h"
 #include "../kernel/tangential_stiffness.h"
 #include "../kernel/tangential_slot.h"
+#include "cell_order.h"
 #include "contact_book.h"
 #include "neighbor_list.h"
 #include "features.h"
@@ -144,6 +155,8 @@ class Stepper {
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
+    arrange_in_memory_order();
+    const InputOrderOnExit restore{*this};
     compute_kicks();
     clear_forces();
     compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0), /*moved=*/false);
@@ -152,7 +165,7 @@ class Stepper {
       book_viscous(/*setup=*/true);
       book_.update_state_energy();
     }
-    book_.publish(observer, 0);
+    publish(observer, 0);
     double contacts_sum = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     for (long step = 1; step <= s_.steps; ++step) {
@@ -163,7 +176,7 @@ class Stepper {
         book_viscous(/*setup=*/false);
         book_.update_state_energy();
       }
-      book_.publish(observer, step);
+      publish(observer, step);
       contacts_sum += static_cast<double>(pair_contacts_ + wall_contacts_);
     }
     RunResult r = book_.result();
@@ -175,6 +188,7 @@ class Stepper {
     perf.pair_contacts_final = pair_contacts_;
     perf.wall_contacts_final = wall_contacts_;
     perf.neighbor_builds = neighbors_.builds();
+    restore_input_order();
     for (const Particle& p : s_.particles) {
       perf.ke_final += 0.5 * p.mass * p.v.squaredNorm();
       perf.ke_rot_final += 0.5 * p.inertia() * p.w.squaredNorm();
@@ -184,6 +198,46 @@ class Stepper {
 
  private:
   std::ptrdiff_t particle_count() const { return static_cast<std::ptrdiff_t>(s_.particles.size()); }
+
+  /// The particles into cell order for the run (stepper.h head): memory_of_[k]
+  /// is where input particle k is kept, input_of_[m] which one is kept at m.
+  void arrange_in_memory_order() {
+    const std::size_t n = s_.particles.size();
+    input_of_ = cell_order(s_.particles);
+    memory_of_.resize(n);
+    in_input_order_ = true;
+    for (std::size_t m = 0; m < n; ++m) {
+      memory_of_[input_of_[m]] = static_cast<std::uint32_t>(m);
+      in_input_order_ = in_input_order_ && input_of_[m] == m;
+    }
+    if (in_input_order_) return;
+    permute_in_place(s_.particles, input_of_);
+    arranged_ = true;
+  }
+  /// The particles back in input order (at the end of the run, or when it throws).
+  void restore_input_order() {
+    if (!arranged_) return;
+    permute_in_place(s_.particles, memory_of_);
+    arranged_ = false;
+  }
+  struct InputOrderOnExit {
+    Stepper& s;
+    ~InputOrderOnExit() { s.restore_input_order(); }
+  };
+  /// The step to the observer, its particles in input order.
+  void publish(StepObserver& observer, long step) {
+    if (in_input_order_) {
+      book_.publish(observer, step, s_.particles);
+      return;
+    }
+    if (!observer.wants_particles(step)) {
+      book_.publish(observer, step, {});
+      return;
+    }
+    view_.resize(s_.particles.size());
+    for (std::size_t k = 0; k < view_.size(); ++k) view_[k] = s_.particles[memory_of_[k]];
+    book_.publish(observer, step, view_);
+  }
 
   /// Every particle's half-step kicks, once per run (mass and radius do not change).
   void compute_kicks() {
@@ -226,8 +280,8 @@ class Stepper {
 
   /// The error for the first particle (by index) outside the bounded axes.
   [[noreturn]] void throw_left_domain(long step) const {
-    const auto& ps = s_.particles;
-    for (const Particle& p : ps) {  // the first particle outside, by index
+    for (const std::uint32_t m : memory_of_) {  // the first particle outside, in input order
+      const Particle& p = s_.particles[m];
       if (const int k = s_.domain.outside(p.x); k >= 0)
         throw std::runtime_error("particle " + std::to_string(p.id) + " left the domain through its " +
                                  std::string(p.x[k] < s_.domain.lo[k] ? "lower" : "upper") + " " +
@@ -488,8 +542,17 @@ class Stepper {
       return it == open.end() ? Book::kNoRecord : it->second;
     };
     candidates_.clear();
-    for (const auto& [i, j] : neighbors_.pairs())
+    bool turned = false;  // a pair whose i is not its lower memory place: sort again
+    for (auto [i, j] : neighbors_.pairs()) {
+      if (first_by_id(j, i)) {
+        std::swap(i, j);
+        turned = true;
+      }
       candidates_.push_back(candidate(i, static_cast<long>(j), find(i, static_cast<long>(j))));
+    }
+    if (turned)
+      std::sort(candidates_.begin(), candidates_.end(),
+                [](const Candidate& a, const Candidate& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
     if constexpr (kUseWalls) {
       for (const auto& [i, w] : neighbors_.wall_pairs()) {
         const long j = -static_cast<long>(w) - 1;
@@ -561,6 +624,13 @@ class Stepper {
     outcome_.resize(static_cast<std::size_t>(outcomes));
   }
 
+  /// Particle a comes before b in a pair: the smaller id, then (equal ids: a
+  /// scene built in code) the earlier in the input.
+  bool first_by_id(std::size_t a, std::size_t b) const {
+    const int ia = s_.particles[a].id, ib = s_.particles[b].id;
+    return ia != ib ? ia < ib : input_of_[a] < input_of_[b];
+  }
+
   /// Candidate (i, j) with its record slot and its pair's R* and m*.
   Candidate candidate(std::size_t i, long j, std::int32_t slot) const {
     const Particle& pi = s_.particles[i];
@@ -623,7 +693,12 @@ class Stepper {
   Book book_;
   NeighborList neighbors_;
   int threads_;
-  std::vector<Candidate> candidates_;  // pairs by (i, j), then (particle, wall) pairs
+  std::vector<Candidate> candidates_;  // pairs by (i, j) in memory, i the smaller id; then (particle, wall) pairs
+  std::vector<std::uint32_t> input_of_;   // by memory place: the particle's place in the input
+  std::vector<std::uint32_t> memory_of_;  // by input place: where the particle is kept
+  bool in_input_order_ = true;            // memory order is input order: the observer reads s_.particles
+  bool arranged_ = false;                 // s_.particles is in memory order (restore_input_order)
+  std::vector<Particle> view_;            // the particles in input order for the observer
   std::vector<Kick> kicks_;            // by particle
   std::vector<Batch> batches_;          // by thread: the touching contacts of its batch
   std::vector<std::uint8_t> state_;     // by candidate, this pass

@@ -14,6 +14,7 @@ set(DEMV_UNIT_TESTS
   test_particles_file
   test_domain
   test_threads
+  test_memory_order
   test_hostile_input
   test_properties
   test_determinism
