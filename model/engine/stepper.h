@@ -278,7 +278,7 @@ class Stepper {
     return moved;
   }
 
-  /// The error for the first particle (by index) outside the bounded axes.
+  /// The error for the first particle (in input order) outside the bounded axes.
   [[noreturn]] void throw_left_domain(long step) const {
     for (const std::uint32_t m : memory_of_) {  // the first particle outside, in input order
       const Particle& p = s_.particles[m];

@@ -105,8 +105,6 @@ Captured run_in(const Case& c, int threads, long particles_every = 1) {
   return out;
 }
 
-bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
-
 TEST(MemoryOrder, AShuffledListGivesTheBitsOfTheOrderedOneAtEveryStep) {
   const Case shuffled = case_from(shuffled_pile(/*shuffle=*/true));
   const Case ordered = case_from(shuffled_pile(/*shuffle=*/false));
@@ -127,20 +125,13 @@ TEST(MemoryOrder, AShuffledListGivesTheBitsOfTheOrderedOneAtEveryStep) {
       for (std::size_t p = 0; p < n; ++p) {
         const Particle& a = base.particles[k][p];
         ASSERT_EQ(a.id, ordered.particles[p].id);  // the observer sees its case's order
-        const Particle& b = run.particles[k][place[static_cast<std::size_t>(a.id)]];
-        ASSERT_EQ(b.id, a.id);
-        ASSERT_TRUE(same_bits(a.x, b.x) && same_bits(a.v, b.v) && same_bits(a.w, b.w) && same_bits(a.f, b.f) &&
-                    same_bits(a.t, b.t))
+        ASSERT_TRUE(same_bits(a, run.particles[k][place[static_cast<std::size_t>(a.id)]]))
             << threads << " threads, step " << k << ", particle " << a.id;
       }
       ASSERT_EQ(run.contacts[k].size(), base.contacts[k].size()) << "step " << k;
       for (std::size_t q = 0; q < base.contacts[k].size(); ++q) {
-        ASSERT_EQ(run.contacts[k][q].i, base.contacts[k][q].i);
-        ASSERT_EQ(run.contacts[k][q].j, base.contacts[k][q].j);
         ASSERT_TRUE(base.contacts[k][q].j < 0 || base.contacts[k][q].i < base.contacts[k][q].j);  // i: the smaller id
-        ASSERT_TRUE(same_bits(run.contacts[k][q].fe, base.contacts[k][q].fe) &&
-                    same_bits(run.contacts[k][q].ft, base.contacts[k][q].ft))
-            << threads << " threads, step " << k;
+        ASSERT_TRUE(same_bits(run.contacts[k][q], base.contacts[k][q])) << threads << " threads, step " << k;
       }
       const auto ta = base.ledger[k].terms();
       const auto tb = run.ledger[k].terms();

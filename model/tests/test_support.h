@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <string>
 #include <vector>
@@ -62,6 +63,20 @@ particles:
   - {id: 1, material: glass, radius: 1.0e-3, position: [-0.0011, 0, 0], velocity: [1, 0, 0]}
   - {id: 2, material: glass, radius: 1.0e-3, position: [0.0011, 0, 0]}
 )";
+
+/// Bitwise equality of doubles (a NaN equals itself, -0 differs from +0).
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+inline bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
+/// A particle's state and force sums, bit for bit.
+inline bool same_bits(const Particle& a, const Particle& b) {
+  return a.id == b.id && same_bits(a.x, b.x) && same_bits(a.v, b.v) && same_bits(a.w, b.w) && same_bits(a.f, b.f) &&
+         same_bits(a.t, b.t);
+}
+/// A contact sample, bit for bit.
+inline bool same_bits(const ContactSample& a, const ContactSample& b) {
+  return a.i == b.i && a.j == b.j && a.state == b.state && same_bits(a.overlap, b.overlap) && same_bits(a.fn, b.fn) &&
+         same_bits(a.ft, b.ft) && same_bits(a.fe, b.fe) && same_bits(a.lambda, b.lambda);
+}
 
 /// `text` with the first `from` replaced by `to` (a test failure if `from` is absent).
 inline std::string replaced_in(std::string text, const std::string& from, const std::string& to) {

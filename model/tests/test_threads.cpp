@@ -37,8 +37,6 @@ std::string pile(const std::string& tangential) {
   return y;
 }
 
-bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
-
 class ThreadsGiveTheSameBits : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ThreadsGiveTheSameBits, AtEveryStep) {
@@ -53,18 +51,12 @@ TEST_P(ThreadsGiveTheSameBits, AtEveryStep) {
     ASSERT_EQ(many.particles.size(), one.particles.size());
     for (std::size_t k = 0; k < one.particles.size(); ++k) {
       for (std::size_t p = 0; p < one.particles[k].size(); ++p) {
-        const Particle& a = one.particles[k][p];
-        const Particle& b = many.particles[k][p];
-        ASSERT_TRUE(same_bits(a.x, b.x) && same_bits(a.v, b.v) && same_bits(a.w, b.w) && same_bits(a.f, b.f) &&
-                    same_bits(a.t, b.t))
-            << threads << " threads, step " << k << ", particle " << a.id;
+        ASSERT_TRUE(same_bits(one.particles[k][p], many.particles[k][p]))
+            << threads << " threads, step " << k << ", particle " << one.particles[k][p].id;
       }
       ASSERT_EQ(many.contacts[k].size(), one.contacts[k].size()) << threads << " threads, step " << k;
-      for (std::size_t q = 0; q < one.contacts[k].size(); ++q) {
-        ASSERT_EQ(many.contacts[k][q].i, one.contacts[k][q].i);
-        ASSERT_EQ(many.contacts[k][q].j, one.contacts[k][q].j);
-        ASSERT_TRUE(same_bits(many.contacts[k][q].fe, one.contacts[k][q].fe)) << threads << " threads, step " << k;
-      }
+      for (std::size_t q = 0; q < one.contacts[k].size(); ++q)
+        ASSERT_TRUE(same_bits(many.contacts[k][q], one.contacts[k][q])) << threads << " threads, step " << k;
       const auto ta = one.ledger[k].terms();
       const auto tb = many.ledger[k].terms();
       ASSERT_EQ(std::memcmp(ta.data(), tb.data(), sizeof(double) * ta.size()), 0) << threads << " threads, step " << k;
