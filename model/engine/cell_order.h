@@ -18,12 +18,10 @@
 #include <numeric>
 #include <vector>
 
+#include "cell_key.h"
 #include "scene.h"
 
 namespace demv {
-
-/// Cell coordinates in [0, kCellOrderMax]: 21 bits each, one 63-bit key.
-inline constexpr std::int64_t kCellOrderMax = (std::int64_t{1} << 21) - 1;
 
 /// The input indices of `ps` in memory order: result[m] is the input index of
 /// the particle kept at m.
@@ -38,14 +36,11 @@ inline std::vector<std::uint32_t> cell_order(const std::vector<Particle>& ps) {
     for (int d = 0; d < 3; ++d) lo[static_cast<std::size_t>(d)] = std::min(lo[static_cast<std::size_t>(d)], p.x[d]);
   }
   if (!(h > 0.0) || ps.size() < 2) return order;
-  const auto cell = [&](const Particle& p, int d) -> std::int64_t {
-    const double c = std::floor((p.x[d] - lo[static_cast<std::size_t>(d)]) / h);
-    if (!(c >= 0.0)) return 0;  // NaN, or round-off below the lowest
-    return c > static_cast<double>(kCellOrderMax) ? kCellOrderMax : static_cast<std::int64_t>(c);
+  const auto cell = [&](const Particle& p, int d) {
+    return clamp_cell(std::floor((p.x[d] - lo[static_cast<std::size_t>(d)]) / h));
   };
   std::vector<std::int64_t> key(ps.size());
-  for (std::size_t k = 0; k < ps.size(); ++k)
-    key[k] = (cell(ps[k], 2) << 42) | (cell(ps[k], 1) << 21) | cell(ps[k], 0);
+  for (std::size_t k = 0; k < ps.size(); ++k) key[k] = cell_key(cell(ps[k], 2), cell(ps[k], 1), cell(ps[k], 0));
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     if (key[a] != key[b]) return key[a] < key[b];
     const Vec3& xa = ps[a].x;

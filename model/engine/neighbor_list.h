@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "cell_key.h"
 #include "scene.h"
 
 namespace demv {
@@ -67,20 +68,8 @@ class NeighborList {
     return moved;
   }
 
-  /// Cell coordinates in [0, kMaxCell]: 21 bits each.
-  static constexpr std::int64_t kMaxCell = (std::int64_t{1} << 21) - 1;
-  static std::int64_t cell_key(std::int64_t cx, std::int64_t cy, std::int64_t cz) {
-    return (cx << 42) | (cy << 21) | cz;
-  }
-  /// A cell coordinate from a double, clamped to [0, kMaxCell] (NaN: 0) before
-  /// the conversion: cells beyond the range merge into the last one, which only
-  /// adds candidates (each is checked by its distance), and no conversion overflows.
-  static std::int64_t clamp_cell(double v) {
-    if (!(v >= 0.0)) return 0;
-    if (v > static_cast<double>(kMaxCell)) return kMaxCell;
-    return static_cast<std::int64_t>(v);
-  }
-
+  // cells: cell_key.h (cells beyond its range merge into the last one, which
+  // only adds candidates: each is checked by its distance)
   void build(const Scene& s) {
     ++builds_;
     built_ = true;

@@ -210,15 +210,13 @@ class Stepper {
       memory_of_[input_of_[m]] = static_cast<std::uint32_t>(m);
       in_input_order_ = in_input_order_ && input_of_[m] == m;
     }
-    if (in_input_order_) return;
-    permute_in_place(s_.particles, input_of_);
-    arranged_ = true;
+    if (!in_input_order_) permute_in_place(s_.particles, input_of_);
   }
   /// The particles back in input order (at the end of the run, or when it throws).
   void restore_input_order() {
-    if (!arranged_) return;
+    if (in_input_order_) return;
     permute_in_place(s_.particles, memory_of_);
-    arranged_ = false;
+    in_input_order_ = true;
   }
   struct InputOrderOnExit {
     Stepper& s;
@@ -696,8 +694,7 @@ class Stepper {
   std::vector<Candidate> candidates_;  // pairs by (i, j) in memory, i the smaller id; then (particle, wall) pairs
   std::vector<std::uint32_t> input_of_;   // by memory place: the particle's place in the input
   std::vector<std::uint32_t> memory_of_;  // by input place: where the particle is kept
-  bool in_input_order_ = true;            // memory order is input order: the observer reads s_.particles
-  bool arranged_ = false;                 // s_.particles is in memory order (restore_input_order)
+  bool in_input_order_ = true;            // s_.particles is in input order now: the observer reads it as it is
   std::vector<Particle> view_;            // the particles in input order for the observer
   std::vector<Kick> kicks_;            // by particle
   std::vector<Batch> batches_;          // by thread: the touching contacts of its batch

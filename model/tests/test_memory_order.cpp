@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -128,21 +127,10 @@ TEST(MemoryOrder, AShuffledListGivesTheBitsOfTheOrderedOneAtEveryStep) {
         ASSERT_TRUE(same_bits(a, run.particles[k][place[static_cast<std::size_t>(a.id)]]))
             << threads << " threads, step " << k << ", particle " << a.id;
       }
-      ASSERT_EQ(run.contacts[k].size(), base.contacts[k].size()) << "step " << k;
-      for (std::size_t q = 0; q < base.contacts[k].size(); ++q) {
-        ASSERT_TRUE(base.contacts[k][q].j < 0 || base.contacts[k][q].i < base.contacts[k][q].j);  // i: the smaller id
-        ASSERT_TRUE(same_bits(run.contacts[k][q], base.contacts[k][q])) << threads << " threads, step " << k;
-      }
-      const auto ta = base.ledger[k].terms();
-      const auto tb = run.ledger[k].terms();
-      ASSERT_EQ(std::memcmp(ta.data(), tb.data(), sizeof(double) * ta.size()), 0) << threads << " threads, step " << k;
+      for (const ContactSample& q : base.contacts[k]) ASSERT_TRUE(q.j < 0 || q.i < q.j);  // i: the smaller id
+      ASSERT_TRUE(same_contacts_and_ledger(base, run, k)) << threads << " threads, step " << k;
     }
-    ASSERT_EQ(run.result.episodes.size(), base.result.episodes.size());
-    for (std::size_t e = 0; e < base.result.episodes.size(); ++e) {
-      EXPECT_EQ(run.result.episodes[e].i, base.result.episodes[e].i);
-      EXPECT_EQ(run.result.episodes[e].j, base.result.episodes[e].j);
-      EXPECT_EQ(run.result.episodes[e].end_time, base.result.episodes[e].end_time);
-    }
+    expect_same_episodes(base.result, run.result);
   }
 }
 

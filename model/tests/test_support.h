@@ -78,6 +78,35 @@ inline bool same_bits(const ContactSample& a, const ContactSample& b) {
          same_bits(a.ft, b.ft) && same_bits(a.fe, b.fe) && same_bits(a.lambda, b.lambda);
 }
 
+/// Step k of two captured runs: the same contact samples (in the same order)
+/// and the same ledger terms, bit for bit.
+inline ::testing::AssertionResult same_contacts_and_ledger(const Captured& a, const Captured& b, std::size_t k) {
+  if (a.contacts[k].size() != b.contacts[k].size())
+    return ::testing::AssertionFailure() << a.contacts[k].size() << " against " << b.contacts[k].size() << " contacts";
+  for (std::size_t q = 0; q < a.contacts[k].size(); ++q)
+    if (!same_bits(a.contacts[k][q], b.contacts[k][q]))
+      return ::testing::AssertionFailure() << "contact sample " << q << " (" << a.contacts[k][q].i << ", "
+                                           << a.contacts[k][q].j << ")";
+  const auto ta = a.ledger[k].terms();
+  const auto tb = b.ledger[k].terms();
+  if (std::memcmp(ta.data(), tb.data(), sizeof(double) * ta.size()) != 0)
+    return ::testing::AssertionFailure() << "ledger terms";
+  return ::testing::AssertionSuccess();
+}
+
+/// The contact episodes of two runs, field by field.
+inline void expect_same_episodes(const RunResult& a, const RunResult& b) {
+  ASSERT_EQ(a.episodes.size(), b.episodes.size());
+  for (std::size_t e = 0; e < a.episodes.size(); ++e) {
+    EXPECT_EQ(a.episodes[e].i, b.episodes[e].i);
+    EXPECT_EQ(a.episodes[e].j, b.episodes[e].j);
+    EXPECT_EQ(a.episodes[e].start_time, b.episodes[e].start_time);
+    EXPECT_EQ(a.episodes[e].end_time, b.episodes[e].end_time);
+    EXPECT_EQ(a.episodes[e].max_overlap, b.episodes[e].max_overlap);
+    EXPECT_EQ(a.episodes[e].max_normal_force, b.episodes[e].max_normal_force);
+  }
+}
+
 /// `text` with the first `from` replaced by `to` (a test failure if `from` is absent).
 inline std::string replaced_in(std::string text, const std::string& from, const std::string& to) {
   const auto pos = text.find(from);

@@ -4,7 +4,6 @@
 // for 1, 2 and 3 threads, for every tangential model with history.
 #include <gtest/gtest.h>
 
-#include <cstring>
 #include <random>
 #include <string>
 
@@ -54,20 +53,9 @@ TEST_P(ThreadsGiveTheSameBits, AtEveryStep) {
         ASSERT_TRUE(same_bits(one.particles[k][p], many.particles[k][p]))
             << threads << " threads, step " << k << ", particle " << one.particles[k][p].id;
       }
-      ASSERT_EQ(many.contacts[k].size(), one.contacts[k].size()) << threads << " threads, step " << k;
-      for (std::size_t q = 0; q < one.contacts[k].size(); ++q)
-        ASSERT_TRUE(same_bits(many.contacts[k][q], one.contacts[k][q])) << threads << " threads, step " << k;
-      const auto ta = one.ledger[k].terms();
-      const auto tb = many.ledger[k].terms();
-      ASSERT_EQ(std::memcmp(ta.data(), tb.data(), sizeof(double) * ta.size()), 0) << threads << " threads, step " << k;
+      ASSERT_TRUE(same_contacts_and_ledger(one, many, k)) << threads << " threads, step " << k;
     }
-    ASSERT_EQ(many.result.episodes.size(), one.result.episodes.size());
-    for (std::size_t e = 0; e < one.result.episodes.size(); ++e) {
-      EXPECT_EQ(many.result.episodes[e].i, one.result.episodes[e].i);
-      EXPECT_EQ(many.result.episodes[e].j, one.result.episodes[e].j);
-      EXPECT_EQ(many.result.episodes[e].end_time, one.result.episodes[e].end_time);
-      EXPECT_EQ(many.result.episodes[e].max_normal_force, one.result.episodes[e].max_normal_force);
-    }
+    expect_same_episodes(one.result, many.result);
     EXPECT_EQ(many.result.performance.threads, threads);
   }
 }
