@@ -271,8 +271,8 @@ def _ratio(p) -> Optional[float]:
     if p.tangential_damping_ratio is not None:
         return p.tangential_damping_ratio
     if p.normal == "hooke":
-        return math.sqrt(p.kt_factor * p.kn / p.kn)
-    return math.sqrt(p.kt_factor * 8.0 * p.shear_eff / (2.0 * p.youngs_eff))
+        return math.sqrt(p.kt_over_kn * p.kn / p.kn)
+    return math.sqrt(p.kt_over_kn * 8.0 * p.shear_eff / (2.0 * p.youngs_eff))
 
 
 def check_offered(code, case, keywords):
@@ -308,9 +308,9 @@ def liggghts_mapping(case) -> LiggghtsMapping:
     if normal == "hertz" and damping == "liggghts":
         model = "hertz"
         for p in pairs:
-            if p.kt_factor != 1.0:
+            if p.kt_over_kn != 1.0:
                 raise HarnessError("LIGGGHTS model hertz has k_t = 8 G* a: contact.kt_over_kn must be 1 "
-                                   f"(the case has {p.kt_factor!r})")
+                                   f"(the case has {p.kt_over_kn!r})")
             if p.tangential_damping_ratio not in (None, 0.0):
                 raise HarnessError("LIGGGHTS model hertz has gamma_t = sqrt(k_t/S_n) gamma_n: contact."
                                    "tangential_damping_ratio must be absent or 0 (tangential_damping off)")
@@ -385,7 +385,7 @@ def liggghts_mapping(case) -> LiggghtsMapping:
                 ptp["coefficientRestitution"][i][j] = case.restitution
             elif model == "hertz/stiffness":
                 ptp["kn"][i][j] = 4.0 / 3.0 * p.youngs_eff
-                ptp["kt"][i][j] = p.kt_factor * 8.0 * p.shear_eff
+                ptp["kt"][i][j] = p.kt_over_kn * 8.0 * p.shear_eff
                 ptp["gamman"][i][j] = p.damping_coefficient
                 ptp["gammat"][i][j] = _ratio(p) * p.damping_coefficient
             else:
@@ -396,7 +396,7 @@ def liggghts_mapping(case) -> LiggghtsMapping:
                 else:
                     m_eff = ta.mass * tb.mass / (ta.mass + tb.mass)  # m*, as the code mixes it per type pair
                 kn = p.kn
-                kt = p.kt_factor * p.kn
+                kt = p.kt_over_kn * p.kn
                 if p.damping == "liggghts":
                     gn = -2.0 * p.beta * math.sqrt(m_eff * kn)
                 elif p.damping == "velocity":
@@ -442,7 +442,7 @@ def liggghts_mapping(case) -> LiggghtsMapping:
     else:
         notes += [
             MappingNote("kn", num(p0.kn), "hooke/stiffness: k_n = kn"),
-            MappingNote("kt", num(p0.kt_factor * p0.kn), "k_t = kappa k_n"),
+            MappingNote("kt", num(p0.kt_over_kn * p0.kn), "k_t = kappa k_n"),
             MappingNote("gamman_abs", "per type pair", {
                 "liggghts": "-2 beta sqrt(m* k_n)", "velocity": "c", "mass_velocity": "c m*",
                 "tsuji": "alpha(c) sqrt(m* k_n)"}.get(p0.damping, "?") + ", absolute_damping on"),
@@ -502,11 +502,11 @@ def _lammps_model(case, p, mats, wall: bool) -> Tuple[str, List[MappingNote]]:
                 raise HarnessError("LAMMPS linear_history has a constant k_t: with normal: hertz the case must give "
                                    "it as contact.kt (N/m; without it the native lammps_linear_history takes the "
                                    "Mindlin-type kappa 8 G* a, which LAMMPS cannot express)")
-            kt = p.kt if p.kt is not None else p.kt_factor * p.kn
+            kt = p.kt if p.kt is not None else p.kt_over_kn * p.kn
             ktnote = "kt = contact.kt" if p.kt is not None else "kt = kappa k_n"
             constant_ratio = p.normal == "hooke"  # k_t / S_n constant: hooke only
         else:  # LAMMPS: k_t = kt a (a = sqrt(R* delta)), with either normal law
-            kt = p.kt_factor * 8.0 * p.shear_eff
+            kt = p.kt_over_kn * 8.0 * p.shear_eff
             ktnote = "kt = kappa 8 G* (LAMMPS: k_t = kt a)"
             constant_ratio = p.normal == "hertz"  # k_t / S_n = kappa 8 G* / (2 E*)
         if p.tangential_damping_ratio is None and not constant_ratio:

@@ -36,7 +36,7 @@ def normal_law(pair, queries):
 
     body = {"pair": {"normal": pair.normal, "damping": pair.damping, "kn": pair.kn, "youngs_eff": pair.youngs_eff,
                      "shear_eff": pair.shear_eff, "beta": pair.beta,
-                     "damping_coefficient_applied": pair.damping_coefficient, "kt_factor": pair.kt_factor, "kt": pair.kt,
+                     "damping_coefficient_applied": pair.damping_coefficient, "kt_over_kn": pair.kt_over_kn, "kt": pair.kt,
                      "tangential_damping_ratio": pair.tangential_damping_ratio, "limit_force": pair.limit_force},
             "queries": [[float(q) for q in query] for query in queries]}
     out = call_with_input(["law"], json.dumps(body), what="the normal law")

@@ -54,7 +54,7 @@ class PairParameters:
     shear_eff: float  # G* (LIGGGHTS' form)
     beta: float  # ln(e)/sqrt(ln(e)^2 + pi^2) <= 0
     damping_coefficient: float  # LAMMPS raw coefficient; for tsuji already alpha(c)
-    kt_factor: float  # kappa
+    kt_over_kn: float  # kappa
     tangential_damping_ratio: Optional[float]  # r_t; None: sqrt(k_t / S_n)
     limit_force: bool
     kt: Optional[float] = None  # N/m: the constant k_t of lammps_linear_history (contact.kt)
@@ -147,7 +147,7 @@ def parse_resolved(text: str) -> ResolvedCase:
             shear_eff=p["shear_eff"],
             beta=p["beta"],
             damping_coefficient=p["damping_coefficient_applied"],
-            kt_factor=p["kt_factor"],
+            kt_over_kn=p["kt_over_kn"],
             tangential_damping_ratio=p["tangential_damping_ratio"],
             kt=p.get("kt"),
             limit_force=p["limit_force"],

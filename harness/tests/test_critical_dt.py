@@ -11,7 +11,7 @@ def hooke_wall_case(z, vz, kn=1e5, mass=1e-5, beta=-0.75, kappa=2.0 / 7.0, gravi
     """A sphere of radius 1e-3 above the plane z = 0, linear spring-dashpot (liggghts damping:
     gamma_n = -2 beta sqrt(m k), so zeta_n = -beta)."""
     pair = PairParameters(normal="hooke", damping="liggghts", kn=kn, youngs_eff=youngs, shear_eff=youngs / 3.0,
-                          beta=beta, damping_coefficient=0.0, kt_factor=kappa, tangential_damping_ratio=None,
+                          beta=beta, damping_coefficient=0.0, kt_over_kn=kappa, tangential_damping_ratio=None,
                           limit_force=False)
     return ResolvedCase(
         file="synthetic.yaml", name="synthetic", case_json_text="{}", case={}, dt=1e-7, steps=1000, output_every=1,

@@ -50,7 +50,7 @@ PairParameters parameters_of(const YAML::Node& pair) {
   }
   const YAML::Node lf = pair["limit_force"];
   p.normal.limit_force = lf && lf.IsScalar() && lf.as<std::string>() == "true";
-  p.tangential.kappa = number_field(pair, "kt_factor");
+  p.tangential.kt_over_kn = number_field(pair, "kt_over_kn");
   p.tangential.shear_eff = number_field(pair, "shear_eff");
   const YAML::Node kt = pair["kt"];
   if (kt && !kt.IsNull()) p.tangential.kt = number_field(pair, "kt");
@@ -76,10 +76,10 @@ std::string answer_law_query(const std::string& query_json) {
   for (const YAML::Node& item : queries) {
     if (!item.IsSequence() || item.size() != 4)
       throw std::runtime_error("demv law: each query is [overlap, r_eff, m_eff, vn]");
-    const NormalResult r = p.normal.evaluate(item[0].as<double>(), item[1].as<double>(), item[2].as<double>(),
+    const NormalResult<double> r = p.normal.evaluate(item[0].as<double>(), item[1].as<double>(), item[2].as<double>(),
                                              item[3].as<double>());
     // every tangential model with a stiffness has the Mindlin type (tangential_stiffness.h)
-    const TangentialStiffness t = mindlin_stiffness(p.normal, r, p.tangential);
+    const TangentialStiffness<double> t = mindlin_stiffness(p.normal, r, p.tangential);
     j.begin_object();
     const std::pair<const char*, double> fields[] = {
         {"a", r.elastic.a},   {"kn", r.elastic.kn},   {"sn", r.elastic.sn}, {"f_elastic", r.elastic.f_elastic},

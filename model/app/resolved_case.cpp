@@ -109,9 +109,9 @@ std::string resolved_case_json(const Case& c) {
     j.key("beta");
     j.number(restitution_to_beta(c.contact.restitution));
     j.key("damping_coefficient_applied");
-    j.number(c.contact.damping == DampingModel::tsuji ? tsuji_alpha(coefficient) : coefficient);
-    j.key("kt_factor");
-    j.number(p.tangential.kappa);
+    j.number(c.contact.damping == DampingModel::tsuji ? tsuji_alpha_pair(coefficient) : coefficient);
+    j.key("kt_over_kn");
+    j.number(p.tangential.kt_over_kn);
     j.key("kt");
     if (p.tangential.kt) j.number(*p.tangential.kt); else j.null();
     j.key("tangential_damping_ratio");
@@ -136,6 +136,16 @@ std::string resolved_case_json(const Case& c) {
       pair_object(a, -1, s.rigid_wall_parameters[static_cast<std::size_t>(a)],
                   rigid_plane_youngs_modulus(c.materials[static_cast<std::size_t>(a)].material));
     j.end_array();
+  }
+  if (!c.ignored_fields.empty()) {
+    // only when a --set made a field of the file unread, so that the other cases' output is unchanged
+    j.key("ignored_fields");
+    j.begin_object();
+    for (const auto& [field, why] : c.ignored_fields) {
+      j.key(field);
+      j.string(why);
+    }
+    j.end_object();
   }
   j.key("friction");
   j.number(s.mu);

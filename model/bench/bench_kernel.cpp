@@ -28,15 +28,11 @@
 #include <string>
 #include <vector>
 
+#include "model/engine/tangential_models.h"
 #include "model/kernel/contact_frame.h"
 #include "model/kernel/materials.h"
 #include "model/kernel/normal_force.h"
-#include "model/kernel/tangential_incremental_rescale.h"
-#include "model/kernel/tangential_lammps.h"
 #include "model/kernel/tangential_ledger.h"
-#include "model/kernel/tangential_liggghts_history.h"
-#include "model/kernel/tangential_none.h"
-#include "model/kernel/tangential_proposed.h"
 #include "model/kernel/tangential_stiffness.h"
 
 namespace {
@@ -83,7 +79,7 @@ demv::PairParameters bed_pair() {
   demv::PairParameters p;
   p.normal.elastic = demv::HertzElastic{demv::effective_youngs_modulus(m, m)};
   p.normal.damping = demv::LiggghtsDamping{demv::restitution_to_beta(0.9), true};
-  p.tangential.kappa = 1.0;
+  p.tangential.kt_over_kn = 1.0;
   p.tangential.shear_eff = demv::effective_shear_modulus(m, m);
   // a constant k_t for the model that takes one (lammps_linear_history): 8 G* a at 1 % overlap
   p.tangential.kt = 8.0 * p.tangential.shear_eff * std::sqrt(0.5 * kRadius * 0.01 * kRadius);
@@ -92,7 +88,7 @@ demv::PairParameters bed_pair() {
 
 /// What the contact book keeps per contact for the ledger.
 struct LedgerState {
-  Vec3 f_prev = Vec3::Zero();
+  demv::V3<double> f_prev{};
   double kt_prev = 0.0;
   double power_prev = 0.0;
 };
@@ -110,7 +106,7 @@ void contact_evaluation(benchmark::State& state, T model) {
   const double m_eff = demv::effective_mass(mass, mass);
   std::vector<double> history(kContacts * (T::history_size > 0 ? T::history_size : 1), 0.0);
   std::vector<LedgerState> ledger_state(kContacts);
-  std::vector<Vec3> force(kContacts, Vec3::Zero()), torque(kContacts, Vec3::Zero());
+  std::vector<demv::V3<double>> force(kContacts), torque(kContacts);
   LedgerSums sums;
   long pass = 0;
   long slipping = 0;
@@ -118,25 +114,27 @@ void contact_evaluation(benchmark::State& state, T model) {
     const double sign = ((pass++ / kFlipPasses) & 1) ? -1.0 : 1.0;
     for (std::size_t k = 0; k < kContacts; ++k) {
       const ContactSample& c = contacts[k];
-      const demv::ContactFrame frame = demv::sphere_sphere_frame(c.xi, c.xj, kRadius, kRadius);
-      const demv::ContactArms arms = demv::contact_arms(frame, T::arms);
-      const demv::ContactVelocity cv =
-          demv::contact_velocity(frame, arms, sign * c.vi, sign * c.vj, sign * c.wi, sign * c.wj);
-      const demv::NormalResult nr = pp.normal.evaluate(frame.overlap, r_eff, m_eff, cv.vn);
-      const demv::TangentialStiffness ts = model.stiffness(pp.normal, nr, pp.tangential);
-      std::span<double, T::history_size> h(history.data() + k * T::history_size, T::history_size);
-      const demv::TangentialOutput to =
+      using V = demv::V3<double>;
+      const demv::ContactFrame<double> frame = demv::sphere_sphere_frame(demv::v3(c.xi), demv::v3(c.xj), kRadius, kRadius);
+      const demv::ContactArms<double> arms = demv::contact_arms(frame, T::arms);
+      const demv::ContactVelocity<double> cv = demv::contact_velocity(
+          frame, arms, demv::v3(sign * c.vi), demv::v3(sign * c.vj), demv::v3(sign * c.wi), demv::v3(sign * c.wj));
+      const demv::NormalResult<double> nr = pp.normal.evaluate(frame.overlap, r_eff, m_eff, cv.vn);
+      const demv::TangentialStiffness<double> ts = model.stiffness(pp.normal, nr, pp.tangential);
+      demv::History<double, T::history_size> h(
+          std::span<double, T::history_size>(history.data() + k * T::history_size, T::history_size));
+      const demv::TangentialOutput<double> to =
           model.evaluate(h, demv::tangential_input(frame.n, cv.vt, nr, ts, kDt, kMu, /*update_history=*/true));
       slipping += to.state != demv::SlipState::stick;
-      force[k] += nr.f_total * frame.n + to.force;
-      torque[k] -= arms.torque_i * frame.n.cross(to.force);
+      force[k] += V(nr.f_total * frame.n + to.force);
+      torque[k] -= V(arms.torque_i * demv::cross(frame.n, to.force));
       if constexpr (kLedger) {
         LedgerState& ls = ledger_state[k];
         sums.pe_normal += nr.potential();
         sums.pe_tangential += demv::spring_energy(to.f_elastic, ts.kt);
-        sums.coupling += demv::coupling_increment(ls.f_prev.squaredNorm(), ls.kt_prev, ts.kt);
+        sums.coupling += demv::coupling_increment(demv::squared_norm(ls.f_prev), ls.kt_prev, ts.kt);
         sums.diss_friction += demv::friction_increment(to.f_start, to.f_elastic, cv.vt, kDt, ts.kt);
-        const double power = -(nr.f_damping * cv.vn + to.f_viscous.dot(cv.vt));
+        const double power = -(nr.f_damping * cv.vn + demv::dot(to.f_viscous, cv.vt));
         sums.diss_viscous += 0.5 * kDt * (ls.power_prev + power);
         ls.power_prev = power;
         ls.f_prev = to.f_elastic;
@@ -166,19 +164,10 @@ void register_model(const std::string& name, T model = T{}) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  register_model<demv::ProposedTangential>("proposed");
+  demv::for_each_type<demv::TangentialModels>([]<class T>(std::size_t) { register_model<T>(std::string(T::name)); });
   demv::ProposedTangential total;
   total.check = demv::CoulombCheck::total;
   register_model("proposed_total_check", total);
-  register_model<demv::LiggghtsHistoryTangential>(std::string(demv::LiggghtsHistoryTangential::name));
-  register_model<demv::IncrementalRescaleTangential>(std::string(demv::IncrementalRescaleTangential::name));
-  register_model<demv::LammpsLinearHistoryTangential>(std::string(demv::LammpsLinearHistoryTangential::name));
-  register_model<demv::LammpsMindlinTangential>(std::string(demv::LammpsMindlinTangential::name));
-  register_model<demv::LammpsMindlinRescaleTangential>(std::string(demv::LammpsMindlinRescaleTangential::name));
-  register_model<demv::LammpsMindlinForceTangential>(std::string(demv::LammpsMindlinForceTangential::name));
-  register_model<demv::LammpsMindlinRescaleForceTangential>(
-      std::string(demv::LammpsMindlinRescaleForceTangential::name));
-  register_model<demv::NoTangential>(std::string(demv::NoTangential::name));
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

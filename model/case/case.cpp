@@ -14,6 +14,8 @@
 #include <yaml-cpp/depthguard.h>
 
 #include "case_error.h"
+#include "case_reader.h"
+#include "contact_section.h"
 #include "particles_csv.h"
 #include "../engine/neighbor_list.h"
 
@@ -21,6 +23,8 @@ namespace demv {
 
 namespace fs = std::filesystem;
 namespace {
+
+using namespace case_reading;
 
 // ---- limits of what a case may hold (hostile input is refused, not run) -------
 
@@ -39,25 +43,11 @@ const std::vector<std::string> kTopKeys = {"name",  "description", "time",      
                                            "domain"};
 const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
 const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
-const std::vector<std::string> kContactKeys = {"normal",      "damping",    "damping_coefficient", "tangential",
-                                               "coulomb_check", "restitution", "friction",          "kn",
-                                               "kt_over_kn",  "kt",         "tangential_damping_ratio", "limit_force"};
 const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
 const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material", "rigid"};
 const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory", "final"};
 const std::vector<std::string> kNeighborKeys = {"skin"};
 const std::vector<std::string> kDomainKeys = {"lo", "hi", "periodic"};
-
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
-template <std::size_t N>
-std::vector<std::string> names_of(const std::array<std::string_view, N>& a) {
-  return {a.begin(), a.end()};
-}
 
 /// Keys allowed under the section at `path` (dotted, list indices as numbers);
 /// nullopt: any key (a map of names, or a subtree the harness reads).
@@ -66,7 +56,7 @@ std::optional<std::vector<std::string>> allowed_keys(const std::vector<std::stri
   const std::string& top = path[0];
   if (path.size() == 1) {
     if (top == "time") return kTimeKeys;
-    if (top == "contact") return kContactKeys;
+    if (top == "contact") return contact_section_keys();
     if (top == "output") return kOutputKeys;
     if (top == "neighbor") return kNeighborKeys;
     if (top == "domain") return kDomainKeys;
@@ -81,133 +71,6 @@ std::optional<std::vector<std::string>> allowed_keys(const std::vector<std::stri
   }
   return std::vector<std::string>{};
 }
-
-// ---- a reader that knows where it is ----------------------------------------
-
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = true;
-  bool hi_open = true;
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  std::string text() const {
-    auto num = [](double x) {
-      if (std::isinf(x)) return std::string(x > 0 ? "inf" : "-inf");
-      std::ostringstream o;
-      o << x;
-      return o.str();
-    };
-    return std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
-  }
-};
-
-const Range kPositive{0.0, std::numeric_limits<double>::infinity(), true, true};
-const Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false, true};
-const Range kPoisson{-1.0, 0.5, true, true};
-const Range kRestitution{0.0, 1.0, true, false};
-const Range kAnyFinite{};
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw CaseError(file_, field, problem);
-  }
-
-  void check_keys(const YAML::Node& map, const std::string& where, const std::vector<std::string>& allowed) const {
-    if (!map.IsMap()) fail(where, "must be a mapping with keys " + join(allowed));
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-        fail(where.empty() ? k : where + "." + k, "unknown field (valid in " + (where.empty() ? "the case" : where) +
-                                                      ": " + join(allowed) + ")");
-    }
-  }
-
-  static bool is_null(const YAML::Node& n) { return !n.IsDefined() || n.IsNull(); }
-
-  double number(const YAML::Node& n, const std::string& field, const Range& r) const {
-    if (!n.IsScalar()) fail(field, "must be a number in " + r.text());
-    double v = 0.0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "'" + n.Scalar() + "' is not a number (valid: " + r.text() + ")");
-    }
-    if (!std::isfinite(v)) fail(field, "value " + n.Scalar() + " is not a finite number (valid: " + r.text() + ")");
-    if (!r.contains(v)) fail(field, "value " + n.Scalar() + " is outside " + r.text());
-    return v;
-  }
-
-  double required_number(const YAML::Node& map, const std::string& where, const std::string& key, const Range& r) const {
-    const std::string field = where.empty() ? key : where + "." + key;
-    if (is_null(map[key])) fail(field, "missing required field (a number in " + r.text() + ")");
-    return number(map[key], field, r);
-  }
-
-  std::optional<double> optional_number(const YAML::Node& map, const std::string& where, const std::string& key,
-                                        const Range& r) const {
-    if (is_null(map[key])) return std::nullopt;
-    return number(map[key], where + "." + key, r);
-  }
-
-  long integer(const YAML::Node& n, const std::string& field, long lo, double hi = 9.0e15) const {
-    const Range r{static_cast<double>(lo), hi, false, false};
-    const double v = number(n, field, r);
-    if (std::floor(v) != v) fail(field, "must be a whole number in " + r.text());
-    return static_cast<long>(v);
-  }
-
-  std::string text(const YAML::Node& map, const std::string& where, const std::string& key, bool required,
-                   const std::string& fallback = "") const {
-    const std::string field = where.empty() ? key : where + "." + key;
-    const YAML::Node n = map[key];
-    if (is_null(n)) {
-      if (required) fail(field, "missing required field");
-      return fallback;
-    }
-    if (!n.IsScalar()) fail(field, "must be a single value");
-    return n.Scalar();
-  }
-
-  std::string choice(const YAML::Node& map, const std::string& where, const std::string& key,
-                     const std::vector<std::string>& valid, const std::string& fallback) const {
-    const std::string field = where + "." + key;
-    const std::string v = text(map, where, key, fallback.empty(), fallback);
-    if (std::find(valid.begin(), valid.end(), v) == valid.end())
-      fail(field, "unknown model '" + v + "' (valid: " + join(valid) + ")");
-    return v;
-  }
-
-  bool boolean(const YAML::Node& map, const std::string& where, const std::string& key, bool fallback) const {
-    const YAML::Node n = map[key];
-    if (is_null(n)) return fallback;
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(where + "." + key, "must be true or false");
-    }
-  }
-
-  Vec3 vector3(const YAML::Node& map, const std::string& where, const std::string& key, bool required) const {
-    const std::string field = where.empty() ? key : where + "." + key;
-    const YAML::Node n = map[key];
-    if (is_null(n)) {
-      if (required) fail(field, "missing required field (a list of 3 numbers)");
-      return Vec3::Zero();
-    }
-    if (!n.IsSequence() || n.size() != 3) fail(field, "must be a list of 3 numbers");
-    Vec3 v;
-    for (int k = 0; k < 3; ++k) v[k] = number(n[k], field + "[" + std::to_string(k) + "]", kAnyFinite);
-    return v;
-  }
-
- private:
-  std::string file_;
-};
 
 // ---- --set overrides ---------------------------------------------------------
 
@@ -385,8 +248,6 @@ void check_tree(const YAML::Node& n, const std::string& file, std::vector<std::s
 
 // ---- sections ------------------------------------------------------------------
 
-std::vector<std::string> contact_model_names() { return names_of(kTangentialNames); }
-
 void read_time(const Reader& rd, const YAML::Node& root, Case& c) {
   if (Reader::is_null(root["time"])) rd.fail("time", "missing required field (dt and one of duration, steps)");
   const YAML::Node t = root["time"];
@@ -425,37 +286,6 @@ void read_materials(const Reader& rd, const YAML::Node& root, Case& c) {
     cm.material.density = rd.required_number(kv.second, where, "density", kPositive);
     c.materials.push_back(cm);
   }
-}
-
-void read_contact(const Reader& rd, const YAML::Node& root, Case& c) {
-  const std::string w = "contact";
-  if (Reader::is_null(root[w])) rd.fail(w, "missing required field");
-  const YAML::Node n = root[w];
-  rd.check_keys(n, w, kContactKeys);
-  CaseContact& k = c.contact;
-  const std::string normal = rd.choice(n, w, "normal", names_of(kNormalLawNames), "");
-  k.normal = normal == "hooke" ? NormalLaw::hooke : NormalLaw::hertz;
-  const std::string damping = rd.choice(n, w, "damping", names_of(kDampingModelNames), "liggghts");
-  for (std::size_t i = 0; i < kDampingModelNames.size(); ++i)
-    if (kDampingModelNames[i] == damping) k.damping = static_cast<DampingModel>(i);
-  const std::string tangential = rd.choice(n, w, "tangential", contact_model_names(), "");
-  k.model.tangential = *tangential_kind(tangential);
-  const std::string check = rd.choice(n, w, "coulomb_check", names_of(kCoulombCheckNames), "elastic");
-  k.model.coulomb_check = check == "elastic" ? CoulombCheck::elastic : CoulombCheck::total;
-  k.restitution = rd.required_number(n, w, "restitution", kRestitution);
-  k.friction = rd.required_number(n, w, "friction", kNonNegative);
-  k.kn = rd.optional_number(n, w, "kn", kPositive);
-  k.kt_over_kn = rd.optional_number(n, w, "kt_over_kn", kPositive);
-  k.kt = rd.optional_number(n, w, "kt", kPositive);
-  k.tangential_damping_ratio = rd.optional_number(n, w, "tangential_damping_ratio", kNonNegative);
-  k.limit_force = rd.boolean(n, w, "limit_force", false);
-  const Range coefficient_range = k.damping == DampingModel::tsuji ? kRestitution : kNonNegative;
-  k.damping_coefficient = rd.optional_number(n, w, "damping_coefficient", coefficient_range);
-  if (k.damping != DampingModel::liggghts && !k.damping_coefficient)
-    rd.fail("contact.damping_coefficient", "required by damping '" + damping + "' (a number in " +
-                                               coefficient_range.text() + ")");
-  if (k.normal == NormalLaw::hooke && !k.kn) rd.fail("contact.kn", "required by normal 'hooke' (N/m, in (0, inf))");
-  if (k.normal == NormalLaw::hertz && k.kn) rd.fail("contact.kn", "only for normal 'hooke'; hertz takes E* from the materials");
 }
 
 /// particles_file: NAME.csv, relative to the case file (particles_csv.h).
@@ -675,7 +505,7 @@ int Case::material_index(const std::string& n) const {
 }
 
 /// The case from its YAML tree (overrides applied): every field read and validated.
-Case read_case(const YAML::Node& root, const std::string& file);
+Case read_case(const YAML::Node& root, const std::string& file, const std::vector<std::string>& override_paths);
 
 Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
   check_text(text, file, "the case file");
@@ -710,7 +540,9 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
     std::size_t count = 0;
     check_tree(root, file, path, count);
     try {
-      return read_case(root, file);
+      std::vector<std::string> override_paths;
+      for (const auto& o : overrides) override_paths.push_back(o.substr(0, o.find('=')));
+      return read_case(root, file, override_paths);
     } catch (const YAML::Exception& e) {  // a shape no check above foresaw: still the file's error, not a crash
       throw CaseError(file, "", "unexpected YAML structure: " + e.msg);
     }
@@ -725,7 +557,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   }
 }
 
-Case read_case(const YAML::Node& root, const std::string& file) {
+Case read_case(const YAML::Node& root, const std::string& file, const std::vector<std::string>& override_paths) {
   const Reader rd(file);
   rd.check_keys(root, "", kTopKeys);
   Case c;
@@ -736,7 +568,7 @@ Case read_case(const YAML::Node& root, const std::string& file) {
   read_time(rd, root, c);
   c.gravity = rd.vector3(root, "", "gravity", false);
   read_materials(rd, root, c);
-  read_contact(rd, root, c);
+  read_contact_section(rd, root, override_paths, c);
   read_particles(rd, root, c);
   check_masses(rd, c, !Reader::is_null(root["particles_file"]));
   read_walls(rd, root, c);

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -81,6 +82,8 @@ struct Case {
   std::optional<CaseDomain> domain;  // absent: unbounded
   std::optional<double> skin;     // neighbor.skin, m; absent: kDefaultSkinFraction of the largest diameter
   YAML::Node as_run;  // the case after --set overrides
+  /// contact fields of the file that a --set made unread (contact_section.h): (field, why)
+  std::vector<std::pair<std::string, std::string>> ignored_fields;
 
   int material_index(const std::string& name) const;
 };

@@ -16,7 +16,7 @@ DampingLaw damping_law(const CaseContact& k) {
   const double c = k.damping_coefficient.value_or(0.0);
   switch (k.damping) {
     case DampingModel::liggghts: return LiggghtsDamping{restitution_to_beta(k.restitution), k.normal == NormalLaw::hertz};
-    case DampingModel::tsuji: return TsujiDamping{tsuji_alpha(c)};
+    case DampingModel::tsuji: return TsujiDamping{tsuji_alpha_pair(c)};
     case DampingModel::viscoelastic: return ViscoelasticDamping{c};
     case DampingModel::mass_velocity: return MassVelocityDamping{c};
     case DampingModel::velocity: return VelocityDamping{c};
@@ -30,7 +30,7 @@ PairParameters pair_parameters(const Case& c, const Material& a, const Material&
   p.normal.elastic = elastic_law(k, a, b);
   p.normal.damping = damping_law(k);
   p.normal.limit_force = k.limit_force;
-  p.tangential.kappa = k.kt_over_kn.value_or(1.0);
+  p.tangential.kt_over_kn = k.kt_over_kn.value_or(1.0);
   p.tangential.shear_eff = effective_shear_modulus(a, b);
   p.tangential.damping_ratio = k.tangential_damping_ratio;
   p.tangential.kt = k.kt;

@@ -56,16 +56,16 @@ class ContactBook {
   static constexpr bool kUseRotation = has(F, kRotation);
 
   struct PendingViscous {
-    Vec3 n = Vec3::Zero();
+    V3<double> n{};
     double arm_i = 0.0, arm_j = 0.0;  // radii in the relative rotational velocity
     double f_normal = 0.0;  // applied normal damping force along n
-    Vec3 f_tangential = Vec3::Zero();
+    V3<double> f_tangential{};
     double power_normal = 0.0;  // viscous power at the last full step
     double power_tangential = 0.0;
   };
   /// What the ledger keeps of a contact between steps.
   struct LedgerState {
-    Vec3 f_prev = Vec3::Zero();  // elastic tangential force at the last step's end
+    V3<double> f_prev{};  // elastic tangential force at the last step's end
     double kt_prev = 0.0;
     PendingViscous pending;
   };
@@ -203,15 +203,16 @@ class ContactBook {
   /// What one evaluated contact leaves in its own record and episode: the
   /// ledger's state for the next step and the extremes; returns its ledger
   /// terms. Thread-safe: touches `rec` and its episode only.
-  LedgerIncrement settle(Record& rec, const ContactFrame& frame, const ContactArms& arms, const NormalResult& nr,
-                         double kt, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+  LedgerIncrement settle(Record& rec, const ContactFrame<double>& frame, const ContactArms<double>& arms,
+                         const NormalResult<double>& nr, double kt, const TangentialOutput<double>& to,
+                         const V3<double>& vt, bool update_history) {
     LedgerIncrement inc;
     if constexpr (kUseLedger) {
       inc.pe_normal = nr.potential();
       inc.pe_tangential = spring_energy(to.f_elastic, kt);
       inc.history_update = update_history;
       if (update_history) {
-        inc.coupling = coupling_increment(rec.ls.f_prev.squaredNorm(), rec.ls.kt_prev, kt);
+        inc.coupling = coupling_increment(squared_norm(rec.ls.f_prev), rec.ls.kt_prev, kt);
         inc.friction = friction_increment(to.f_start, to.f_elastic, vt, s_.dt, kt);
       }
       rec.ls.f_prev = to.f_elastic;
@@ -254,15 +255,15 @@ class ContactBook {
     }
   }
 
-  ContactSample sample(std::size_t i, long j, const ContactFrame& frame, const NormalResult& nr,
-                       const TangentialOutput& to) const {
+  ContactSample sample(std::size_t i, long j, const ContactFrame<double>& frame, const NormalResult<double>& nr,
+                       const TangentialOutput<double>& to) const {
     ContactSample cs;
     cs.i = s_.particles[i].id;
     cs.j = j < 0 ? static_cast<int>(j) : s_.particles[static_cast<std::size_t>(j)].id;
     cs.overlap = frame.overlap;
     cs.fn = nr.f_total;
-    cs.ft = to.force;
-    cs.fe = to.f_elastic;
+    cs.ft = eigen(to.force);
+    cs.fe = eigen(to.f_elastic);
     cs.lambda = to.lambda;
     cs.state = to.state;
     return cs;
@@ -270,8 +271,9 @@ class ContactBook {
   void add_sample(const ContactSample& cs) { samples_.push_back(cs); }
 
   /// Books one evaluated contact: settle, add, and its sample.
-  void book(Record& rec, std::size_t i, long j, const ContactFrame& frame, const ContactArms& arms,
-            const NormalResult& nr, double kt, const TangentialOutput& to, const Vec3& vt, bool update_history) {
+  void book(Record& rec, std::size_t i, long j, const ContactFrame<double>& frame, const ContactArms<double>& arms,
+            const NormalResult<double>& nr, double kt, const TangentialOutput<double>& to, const V3<double>& vt,
+            bool update_history) {
     add(settle(rec, frame, arms, nr, kt, to, vt, update_history));
     add_sample(sample(i, j, frame, nr, to));
   }
@@ -307,8 +309,8 @@ class ContactBook {
       const std::size_t i = rec.i;
       const long j = rec.j;
       if constexpr (kUseLedger) {
-        const Vec3 du = s_.dt * tangential_velocity(i, j, rec.ls.pending);
-        ledger_.lost_at_separation += spring_energy(rec.ls.f_prev, rec.ls.kt_prev) - 0.5 * rec.ls.f_prev.dot(du);
+        const V3<double> du = s_.dt * tangential_velocity(i, j, rec.ls.pending);
+        ledger_.lost_at_separation += spring_energy(rec.ls.f_prev, rec.ls.kt_prev) - 0.5 * dot(rec.ls.f_prev, du);
         ledger_.diss_normal += 0.5 * s_.dt * rec.ls.pending.power_normal;
         ledger_.diss_tangential += 0.5 * s_.dt * rec.ls.pending.power_tangential;
       }
@@ -437,9 +439,9 @@ class ContactBook {
     const long j = rec.j;
     PendingViscous& pv = rec.ls.pending;
     const Particle& pi = s_.particles[i];
-    const Vec3 vr = pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v);
-    const double p_normal = -pv.f_normal * vr.dot(pv.n);
-    const double p_tangential = -pv.f_tangential.dot(tangential_velocity(i, j, pv));
+    const V3<double> vr = v3(pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v));
+    const double p_normal = -pv.f_normal * dot(vr, pv.n);
+    const double p_tangential = -dot(pv.f_tangential, tangential_velocity(i, j, pv));
     const std::pair<double, double> inc{half_dt * (pv.power_normal + p_normal),
                                         half_dt * (pv.power_tangential + p_tangential)};
     pv.power_normal = p_normal;
@@ -460,15 +462,15 @@ class ContactBook {
 
   /// Relative tangential velocity at contact (i, j) with the current particle
   /// velocities and the contact geometry of the last evaluation.
-  DEMV_INLINE Vec3 tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
+  DEMV_INLINE V3<double> tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
     const Vec3 zero = Vec3::Zero();
     const Particle& pi = s_.particles[i];
     const bool wall = j < 0;
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
-    const Vec3 vr = pi.v - (wall ? zero : pj->v);
-    Vec3 wr = zero;
-    if constexpr (kUseRotation) wr = pv.arm_i * pi.w + (wall ? zero : Vec3(pv.arm_j * pj->w));
-    return (vr - vr.dot(pv.n) * pv.n) - wr.cross(pv.n);
+    const V3<double> vr = v3(pi.v - (wall ? zero : pj->v));
+    V3<double> wr{};
+    if constexpr (kUseRotation) wr = v3(pv.arm_i * pi.w + (wall ? zero : Vec3(pv.arm_j * pj->w)));
+    return (vr - dot(vr, pv.n) * pv.n) - cross(wr, pv.n);
   }
 
   Scene& s_;

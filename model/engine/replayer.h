@@ -80,10 +80,15 @@ inline constexpr double kReplayElasticTolerance = 1e-9;
 template <class T, unsigned F>
 class Replayer {
   static constexpr bool kUseRotation = has(F, kRotation);
-  static constexpr bool kForceHistory = [] {
-    if constexpr (requires { T::force_history; }) return T::force_history;
-    return false;
-  }();
+  // the model's history layout (model_info.h): where its elastic force or shear displacement is, and
+  // its last contact radius (history_size when it keeps none)
+  static constexpr std::size_t kForceAt = history_offset_of(T::history_layout, HistoryKind::elastic_force);
+  static constexpr bool kForceLayout = kForceAt < T::history_size;
+  static constexpr std::size_t kElasticAt =
+      kForceLayout ? kForceAt : history_offset_of(T::history_layout, HistoryKind::shear_displacement);
+  static constexpr std::size_t kRadiusAt = history_offset_of(T::history_layout, HistoryKind::contact_radius);
+  static_assert(T::history_size == 0 || kElasticAt + 3 <= T::history_size,
+                "the replay needs the history to hold an elastic force or a shear displacement (model_info.h)");
 
  public:
   Replayer(Scene& scene, const T& model, ReferenceCode code)
@@ -126,20 +131,20 @@ class Replayer {
   struct Contact {
     std::size_t i = 0;
     long j = 0;  // particle index, or -1 - wall
-    ContactFrame frame;
-    ContactArms arms;
+    ContactFrame<double> frame;
+    ContactArms<double> arms;
     Vec3 force = Vec3::Zero();  // the code's contact force on i
     Vec3 code_history = Vec3::Zero();
   };
 
-  ContactFrame frame_of(std::size_t i, long j) const {
+  ContactFrame<double> frame_of(std::size_t i, long j) const {
     const auto& ps = s_.particles;
     if (j >= 0) {
       const auto& pj = ps[static_cast<std::size_t>(j)];
-      return sphere_sphere_frame(ps[i].x, pj.x, ps[i].radius, pj.radius);
+      return sphere_sphere_frame(v3(ps[i].x), v3(pj.x), ps[i].radius, pj.radius);
     }
     const Wall& w = s_.walls[static_cast<std::size_t>(-j - 1)];
-    return sphere_plane_frame(ps[i].x, ps[i].radius, w.point, w.normal);
+    return sphere_plane_frame(v3(ps[i].x), ps[i].radius, v3(w.point), v3(w.normal));
   }
 
   /// The touching pairs (sorted by case order; each pair's i the smaller id, as
@@ -175,11 +180,11 @@ class Replayer {
       for (std::size_t w = 0; w < s_.walls.size(); ++w) {
         const long j = -static_cast<long>(w) - 1;
         const ReplayStep::WallAtom& wa = d.walls[w * np + p];
-        const ContactFrame frame = frame_of(p, j);
-        const ContactArms arms = contact_arms(frame, arms_);
+        const ContactFrame<double> frame = frame_of(p, j);
+        const ContactArms<double> arms = contact_arms(frame, arms_);
         if (wa.force != Vec3::Zero()) {
           wall_force_[p] += wa.force;
-          wall_torque_[p] += -arms.torque_i * frame.n.cross(wa.force);
+          wall_torque_[p] += eigen(-arms.torque_i * cross(frame.n, v3(wa.force)));
         }
         if (frame.overlap > 0.0) {
           Contact c;
@@ -241,9 +246,9 @@ class Replayer {
       Eigen::VectorXd b = Eigen::VectorXd::Zero(6 * static_cast<Eigen::Index>(n_rows));
       for (std::size_t m = 0; m < members.size(); ++m) {
         const Contact& c = contacts_[members[m]];
-        const Vec3& n = c.frame.n;
+        const V3<double>& n = c.frame.n;
         Eigen::Matrix3d nx;  // n x .
-        nx << 0.0, -n.z(), n.y(), n.z(), 0.0, -n.x(), -n.y(), n.x(), 0.0;
+        nx << 0.0, -n.z, n.y, n.z, 0.0, -n.x, -n.y, n.x, 0.0;
         const std::size_t pj = static_cast<std::size_t>(c.j);
         const std::array<std::tuple<std::size_t, double, double>, 2> ends = {
             std::tuple{c.i, 1.0, c.arms.torque_i}, std::tuple{pj, -1.0, c.arms.torque_j}};
@@ -286,36 +291,41 @@ class Replayer {
 
     auto& rec = book_.touch(c.i, c.j, c.frame.overlap, time, update);
     const Vec3 zero = Vec3::Zero();
-    const ContactVelocity cv = contact_velocity(c.frame, c.arms, pi.v, wall ? zero : pj->v,
-                                                kUseRotation ? pi.w : zero,
-                                                (kUseRotation && !wall) ? pj->w : zero);
-    const NormalResult nr = pp.normal.evaluate(c.frame.overlap, r_eff, m_eff, cv.vn);
-    const TangentialStiffness ts = model_.stiffness(pp.normal, nr, pp.tangential);
-    const Vec3 ft = c.force - nr.f_total * c.frame.n;
-    const double mismatch = std::fabs(c.force.dot(c.frame.n) - nr.f_total) /
+    const ContactVelocity<double> cv = contact_velocity(c.frame, c.arms, v3(pi.v), v3(wall ? zero : pj->v),
+                                                        v3(kUseRotation ? pi.w : zero),
+                                                        v3((kUseRotation && !wall) ? pj->w : zero));
+    const NormalResult<double> nr = pp.normal.evaluate(c.frame.overlap, r_eff, m_eff, cv.vn);
+    const TangentialStiffness<double> ts = model_.stiffness(pp.normal, nr, pp.tangential);
+    const V3<double> force = v3(c.force);
+    const V3<double> ft = force - nr.f_total * c.frame.n;
+    const double mismatch = std::fabs(dot(force, c.frame.n) - nr.f_total) /
                             std::max({c.force.norm(), std::fabs(nr.f_total), 1e-300});
     checks_.max_normal_mismatch = std::max(checks_.max_normal_mismatch, mismatch);
 
-    const TangentialInput tin = tangential_input(c.frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update);
-    std::array<double, T::history_size> carried = rec.history;  // the code's history, as the replica holds it
-    TangentialOutput to = model_.evaluate(std::span<double, T::history_size>(rec.history), tin);
+    const TangentialInput<double> tin = tangential_input(c.frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update);
+    const std::array<double, T::history_size> carried = rec.history;  // the code's history, as the replica holds it
+    History<double, T::history_size> history(std::span<double, T::history_size>(rec.history));
+    TangentialOutput<double> to = model_.evaluate(history, tin);
 
-    // the code's own elastic force, and its history carried to the next step
-    Vec3 fe = Vec3::Zero();
+    // the code's own elastic force, and its history carried to the next step, through the model's
+    // history layout (model_info.h)
+    V3<double> fe{};
     if constexpr (T::history_size > 0) {
-      if (code_ == ReferenceCode::liggghts && kForceHistory) {
-        fe = c.code_history;  // `tangential proposed` (model/liggghts): the history is F_e itself
-        store_vec(rec.history, c.code_history);
-      } else if (code_ == ReferenceCode::liggghts) {
-        fe = (to.state != SlipState::stick && !update) ? ft : Vec3(-ts.kt * c.code_history);
-        store_vec(rec.history, c.code_history);
+      const V3<double> code_h = v3(c.code_history);
+      if (code_ == ReferenceCode::liggghts) {
+        // LIGGGHTS' history is the model's own: `tangential history` keeps liggghts_history's layout,
+        // the plugin (model/liggghts) the kernel's
+        fe = kForceLayout ? code_h : V3<double>(-ts.kt * code_h);
+        history.set_vec(kElasticAt, code_h);
       } else {
+        // LAMMPS dumps no history: F_e = F_t + gamma_t v_t, in stick and in slip alike (the slip reset
+        // makes the elastic part of the total at the limit the history)
         if (update) fe = ft + ts.gamma_t * cv.vt;
-        store_vec(rec.history, kForceHistory ? fe : (ts.kt > 0.0 ? Vec3(-fe / ts.kt) : zero));
-        if constexpr (T::history_size > 3) rec.history[3] = update ? nr.a() : carried[3];
+        history.set_vec(kElasticAt, kForceLayout ? fe : (ts.kt > 0.0 ? V3<double>(-fe / ts.kt) : V3<double>{}));
+        if constexpr (kRadiusAt < T::history_size) history.set(kRadiusAt, update ? nr.a() : carried[kRadiusAt]);
       }
-      const double scale = std::max({fe.norm(), s_.mu * std::fabs(nr.f_total), ts.gamma_t * cv.vt.norm(), 1e-300});
-      if (update && (to.f_elastic - fe).norm() > kReplayElasticTolerance * scale) ++checks_.state_disagreements;
+      const double scale = std::max({norm(fe), s_.mu * std::fabs(nr.f_total), ts.gamma_t * norm(cv.vt), 1e-300});
+      if (update && norm(V3<double>(to.f_elastic - fe)) > kReplayElasticTolerance * scale) ++checks_.state_disagreements;
     }
     to.force = ft;
     to.f_elastic = fe;

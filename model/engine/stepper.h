@@ -120,11 +120,11 @@ class Stepper {
   /// A touching contact ready for its tangential model: the first stages' results.
   struct Prepared {
     std::size_t k = 0;  // its candidate
-    ContactFrame frame;
-    ContactArms arms;
-    ContactVelocity cv;
-    NormalResult nr;
-    TangentialStiffness ts;
+    ContactFrame<double> frame;
+    ContactArms<double> arms;
+    ContactVelocity<double> cv;
+    NormalResult<double> nr;
+    TangentialStiffness<double> ts;
   };
   /// A new contact met by the threaded pass: evaluated on a fresh record (the
   /// state opening gives it, with no episode yet), opened in candidate order after.
@@ -306,19 +306,19 @@ class Stepper {
   /// the pair is certainly apart: centres farther than (1 + 1e-12) (R_i + R_j),
   /// far beyond the rounding of |d| (a closer pair gets its frame, whose overlap
   /// decides exactly).
-  DEMV_INLINE bool frame_unless_apart(const Candidate& c, ContactFrame& frame) const {
+  DEMV_INLINE bool frame_unless_apart(const Candidate& c, ContactFrame<double>& frame) const {
     const auto& ps = s_.particles;
     const Particle& pi = ps[c.i];
     if (c.j < 0) {
       const Wall& w = s_.walls[static_cast<std::size_t>(-c.j - 1)];
-      frame = sphere_plane_frame(pi.x, pi.radius, w.point, w.normal);
+      frame = sphere_plane_frame(v3(pi.x), pi.radius, v3(w.point), v3(w.normal));
       return true;
     }
     const Particle& pj = ps[static_cast<std::size_t>(c.j)];
     const Vec3 d = kUsePeriodic ? s_.domain.nearest(pi.x - pj.x) : Vec3(pi.x - pj.x);
     const double reach = (1.0 + 1e-12) * (pi.radius + pj.radius);
     if (d.squaredNorm() > reach * reach) return false;
-    frame = sphere_sphere_frame(pi.x, kUsePeriodic ? Vec3(pi.x - d) : pj.x, pi.radius, pj.radius);
+    frame = sphere_sphere_frame(v3(pi.x), v3(kUsePeriodic ? Vec3(pi.x - d) : pj.x), pi.radius, pj.radius);
     return true;
   }
 
@@ -655,8 +655,8 @@ class Stepper {
     const PairParameters& pp = parameters(c);
     p.arms = contact_arms(p.frame, T::arms);
     const Vec3 zero = Vec3::Zero();
-    p.cv = contact_velocity(p.frame, p.arms, pi.v, wall ? zero : pj->v, kUseRotation ? pi.w : zero,
-                            (kUseRotation && !wall) ? pj->w : zero);
+    p.cv = contact_velocity(p.frame, p.arms, v3(pi.v), v3(wall ? zero : pj->v), v3(kUseRotation ? pi.w : zero),
+                            v3((kUseRotation && !wall) ? pj->w : zero));
     p.nr = pp.normal.evaluate(p.frame.overlap, c.r_eff, c.m_eff, p.cv.vn);
     p.ts = model_.stiffness(pp.normal, p.nr, pp.tangential);
   }
@@ -666,20 +666,20 @@ class Stepper {
   DEMV_INLINE Increment finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history,
                                Outcome& out, ContactSample* sample) {
     const bool wall = c.j < 0;
-    const ContactFrame& frame = p.frame;
-    const ContactArms& arms = p.arms;
-    const ContactVelocity& cv = p.cv;
-    const NormalResult& nr = p.nr;
-    const TangentialStiffness& ts = p.ts;
-    const TangentialOutput to =
-        model_.evaluate(std::span<double, T::history_size>(rec.history),
-                        tangential_input(frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update_history));
+    const ContactFrame<double>& frame = p.frame;
+    const ContactArms<double>& arms = p.arms;
+    const ContactVelocity<double>& cv = p.cv;
+    const NormalResult<double>& nr = p.nr;
+    const TangentialStiffness<double>& ts = p.ts;
+    History<double, T::history_size> history(std::span<double, T::history_size>(rec.history));
+    const TangentialOutput<double> to =
+        model_.evaluate(history, tangential_input(frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update_history));
 
-    out.force = nr.f_total * frame.n + to.force;
+    out.force = eigen(nr.f_total * frame.n + to.force);
     if constexpr (kUseRotation) {
-      const Vec3 tor = frame.n.cross(to.force);
-      out.torque_i = arms.torque_i * tor;
-      if (!wall) out.torque_j = arms.torque_j * tor;
+      const V3<double> tor = cross(frame.n, to.force);
+      out.torque_i = eigen(arms.torque_i * tor);
+      if (!wall) out.torque_j = eigen(arms.torque_j * tor);
     }
     const Increment inc = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
     if (sample) *sample = book_.sample(c.i, c.j, frame, nr, to);

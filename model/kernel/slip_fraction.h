@@ -9,25 +9,25 @@
 // push it below zero when both terms vanish, so it is clamped at 0. A zero
 // increment cannot start a slip: lambda = 1 (all elastic). The result is
 // clamped to [0, 1], so the solve is defined for every finite input.
+// A template over the lane type (lanes.h): every branch is a mask.
 #pragma once
 
-#include <algorithm>
-#include <cmath>
-
+#include "inline.h"
+#include "lanes.h"
 #include "vec3.h"
 
 namespace demv {
 
-inline double slip_fraction(const Vec3& f, const Vec3& df, double f_lim) {
-  const double df2 = df.squaredNorm();
-  if (!(df2 > 0.0)) return 1.0;
-  const double b = f.dot(df) / df2;
-  const double c = (f.squaredNorm() - f_lim * f_lim) / df2;
-  const double disc = std::max(b * b - c, 0.0);
-  const double root = std::sqrt(disc);
-  double lambda = b > 0.0 ? (root + b > 0.0 ? -c / (b + root) : 0.0) : root - b;
-  if (!std::isfinite(lambda)) lambda = 0.0;
-  return std::clamp(lambda, 0.0, 1.0);
+template <class L>
+DEMV_INLINE L slip_fraction(const V3<L>& f, const V3<L>& df, const L& f_lim) {
+  const L df2 = squared_norm(df);
+  const L b = dot(f, df) / df2;
+  const L c = (squared_norm(f) - f_lim * f_lim) / df2;
+  const L disc = std_max(L(b * b - c), 0.0);
+  const L root = lane_sqrt(disc);
+  L lambda = select(b > 0.0, select(root + b > 0.0, L(-c / (b + root)), L(0.0)), L(root - b));
+  lambda = select(finite(lambda), lambda, L(0.0));
+  return select(!(df2 > 0.0), L(1.0), clamp(lambda, 0.0, 1.0));
 }
 
 }  // namespace demv

@@ -12,25 +12,33 @@
 // exactly: the work of the elastic force by the trapezoidal rule, so the ledger
 // is time-centred (second order) like velocity Verlet itself, and the release of
 // a spring unloaded to the friction limit is booked as friction.
+// Templates over the lane type (lanes.h): the same terms for one contact or many.
 #pragma once
 
+#include "inline.h"
+#include "lanes.h"
 #include "vec3.h"
 
 namespace demv {
 
-inline double spring_energy(const Vec3& f, double kt) { return kt > 0.0 ? f.squaredNorm() / (2.0 * kt) : 0.0; }
+template <class L>
+DEMV_INLINE L spring_energy(const V3<L>& f, const L& kt) {
+  return select(kt > 0.0, L(squared_norm(f) / (2.0 * kt)), L(0.0));
+}
 
 /// Energy booked to `coupling` when k_t goes from kt_prev to kt with |F_e|^2 = f_prev2 held.
-inline double coupling_increment(double f_prev2, double kt_prev, double kt) {
-  if (!(kt > 0.0) || !(kt_prev > 0.0)) return 0.0;
-  return -0.5 * f_prev2 * (1.0 / kt - 1.0 / kt_prev);
+template <class L>
+DEMV_INLINE L coupling_increment(const L& f_prev2, const L& kt_prev, const L& kt) {
+  const Mask<L> none = !(kt > 0.0) || !(kt_prev > 0.0);
+  return select(none, L(0.0), L(-0.5 * f_prev2 * (1.0 / kt - 1.0 / kt_prev)));
 }
 
 /// Work of the friction force over the slip displacement of one step.
-inline double friction_increment(const Vec3& f_start, const Vec3& f_end, const Vec3& vt, double dt, double kt) {
-  const Vec3 elastic_displacement = kt > 0.0 ? Vec3(-(f_end - f_start) / kt) : Vec3::Zero();
-  const Vec3 slip = vt * dt - elastic_displacement;
-  return -0.5 * (f_start + f_end).dot(slip);
+template <class L>
+DEMV_INLINE L friction_increment(const V3<L>& f_start, const V3<L>& f_end, const V3<L>& vt, double dt, const L& kt) {
+  const V3<L> elastic_displacement = select(kt > 0.0, V3<L>(-(f_end - f_start) / kt), zero3<L>());
+  const V3<L> slip = vt * dt - elastic_displacement;
+  return -0.5 * dot(f_start + f_end, slip);
 }
 
 }  // namespace demv

@@ -10,49 +10,54 @@
 // Set-up (history update off) leaves s as it is, also on slip.
 #pragma once
 
-#include <cmath>
-#include <span>
+#include <array>
 #include <string_view>
 
 #include "inline.h"
+#include "model_info.h"
 #include "tangential_slot.h"
 #include "tangential_stiffness.h"
 
 namespace demv {
 
 struct LiggghtsHistoryTangential : MindlinStiffness {
-  static constexpr std::size_t history_size = 3;
-  static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "liggghts_history";
+  static constexpr std::string_view description =
+      "LIGGGHTS 3.8.0 tangential history: projected shear displacement, rescaled on slip";
+  static constexpr std::array<HistoryEntry, 1> history_layout = {HistoryEntry{"s", HistoryKind::shear_displacement, 3}};
+  static constexpr std::size_t history_size = history_size_of(history_layout);
+  static constexpr std::string_view history = "shear displacement s";
+  static constexpr ArmConvention arms = ArmConvention::liggghts;
+  static constexpr std::string_view friction_limit = "mu |F_n|";
+  static constexpr std::string_view coulomb_check = "elastic";
+  static constexpr std::array<std::string_view, 0> coulomb_checks = {};
+  static constexpr std::array<CodeOffer, 1> offered_by = {CodeOffer{"liggghts", "history", {"hertz", "hooke"}}};
+  static constexpr std::array<std::string_view, 3> fields = kTangentialFields;
+  static constexpr bool closes_ledger = false;  // the projection shortens the spring (MODEL.md §5.5)
 
-  DEMV_INLINE TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
-    TangentialOutput out;
-    Vec3 s = load_vec(h);
-    const Vec3 s_projected_old = s - s.dot(in.n) * in.n;
+  template <class L>
+  DEMV_INLINE TangentialOutput<L> evaluate(History<L, history_size>& h, const TangentialInput<L>& in) const {
+    TangentialOutput<L> out;
+    V3<L> s = h.vec(0);
+    const V3<L> s_projected_old = s - dot(s, in.n) * in.n;
     out.f_start = -in.kt * (in.update_history ? s_projected_old : s);
     if (in.update_history) {
       s += in.vt * in.dt;
-      s -= s.dot(in.n) * in.n;
+      s -= dot(s, in.n) * in.n;
     }
-    Vec3 fe = -in.kt * s;
-    const double f_shear = in.kt * s.norm();
-    const double f_lim = in.mu * std::fabs(in.fn);
-    if (f_shear > f_lim) {
-      out.state = out.f_start.norm() < f_lim ? SlipState::slip_inside_step : SlipState::slip_from_start;
-      out.lambda = 0.0;
-      if (s.norm() != 0.0) {
-        fe *= f_lim / f_shear;
-        if (in.update_history) s = -fe / in.kt;
-        out.force = fe;
-      } else {
-        out.force = Vec3::Zero();
-      }
-    } else {
-      out.force = fe - in.gamma_t * in.vt;
-    }
-    if (in.update_history) store_vec(h, s);
+    const V3<L> fe = -in.kt * s;
+    const L f_shear = in.kt * norm(s);
+    const L f_lim = in.mu * lane_fabs(in.fn);
+    const Mask<L> slip = f_shear > f_lim;
+    out.state = slip_state<L>(slip, norm(out.f_start) < f_lim);
+    out.lambda = select(slip, L(0.0), L(1.0));
+    const Mask<L> stretched = norm(s) != 0.0;
+    const V3<L> fe_limited = fe * L(f_lim / f_shear);
+    if (in.update_history) s = select(slip && stretched, V3<L>(-fe_limited / in.kt), s);
+    out.force = select(slip, select(stretched, fe_limited, zero3<L>()), V3<L>(fe - in.gamma_t * in.vt));
+    if (in.update_history) h.set_vec(0, s);
     out.f_elastic = -in.kt * s;
-    if (out.state != SlipState::stick && !in.update_history) out.f_elastic = out.force;
+    if (!in.update_history) out.f_elastic = select(slip, out.force, out.f_elastic);
     out.f_viscous = out.force - out.f_elastic;
     return out;
   }

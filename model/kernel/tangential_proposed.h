@@ -17,11 +17,11 @@
 //   4. F_t = F_e + lambda F_v (the viscous force acts on the stick fraction; choice)
 #pragma once
 
-#include <algorithm>
-#include <span>
+#include <array>
 #include <string_view>
 
 #include "inline.h"
+#include "model_info.h"
 #include "slip_fraction.h"
 #include "tangential_slot.h"
 #include "tangential_stiffness.h"
@@ -30,72 +30,83 @@ namespace demv {
 
 enum class CoulombCheck { elastic, total };
 
+inline constexpr std::array<std::string_view, 2> kCoulombCheckNames = {"elastic", "total"};
+
 struct ProposedTangential : MindlinStiffness {
-  static constexpr std::size_t history_size = 3;
-  static constexpr ArmConvention arms = ArmConvention::liggghts;
   static constexpr std::string_view name = "proposed";
-  static constexpr bool force_history = true;  // the history is the elastic force itself (the replay reads it so)
+  static constexpr std::string_view description =
+      "incremental elastic force, elastic/slip split at the sub-step of the limit, Coulomb on F_e";
+  static constexpr std::array<HistoryEntry, 1> history_layout = {HistoryEntry{"F_e", HistoryKind::elastic_force, 3}};
+  static constexpr std::size_t history_size = history_size_of(history_layout);
+  static constexpr std::string_view history = "elastic force F_e";
+  static constexpr ArmConvention arms = ArmConvention::liggghts;
+  static constexpr std::string_view friction_limit = "mu max(F_n, 0)";
+  static constexpr std::string_view coulomb_check = "elastic";
+  static constexpr std::array<std::string_view, 2> coulomb_checks = kCoulombCheckNames;
+  // `tangential proposed` of the LIGGGHTS plugin (model/liggghts), also `demv/proposed`
+  static constexpr std::array<CodeOffer, 1> offered_by = {CodeOffer{"liggghts", "proposed", {"hertz", "hooke"}}};
+  static constexpr std::array<std::string_view, 4> fields = {"friction", "kt_over_kn", "tangential_damping_ratio",
+                                                            "coulomb_check"};
+  static constexpr bool closes_ledger = true;  // MODEL.md §5.5
 
   CoulombCheck check = CoulombCheck::elastic;
 
-  static double friction_limit(double mu, double fn) { return mu * std::max(fn, 0.0); }
+  template <class L>
+  DEMV_INLINE static L friction_limit_of(const L& mu, const L& fn) {
+    return mu * std_max(fn, 0.0);
+  }
 
-  DEMV_INLINE TangentialOutput evaluate(std::span<double, history_size> h, const TangentialInput& in) const {
-    TangentialOutput out;
-    const Vec3 stored = load_vec(h);
+  template <class L>
+  DEMV_INLINE TangentialOutput<L> evaluate(History<L, history_size>& h, const TangentialInput<L>& in) const {
+    TangentialOutput<L> out;
+    const V3<L> stored = h.vec(0);
     out.f_start = in.update_history ? rotate_into_plane(stored, in.n) : stored;
-    const Vec3 df = in.update_history ? Vec3(-in.kt * in.dt * in.vt) : Vec3::Zero();
-    const Vec3 fv = -in.gamma_t * in.vt;
-    const double f_lim = friction_limit(in.mu, in.fn);
+    const V3<L> df = in.update_history ? V3<L>(-in.kt * in.dt * in.vt) : zero3<L>();
+    const V3<L> fv = -in.gamma_t * in.vt;
+    const L f_lim = friction_limit_of(in.mu, in.fn);
     if (check == CoulombCheck::elastic) {
       evaluate_elastic_check(out, df, fv, f_lim);
     } else {
       evaluate_total_check(out, df, fv, f_lim);
     }
-    if (in.update_history) store_vec(h, out.f_elastic);
+    if (in.update_history) h.set_vec(0, out.f_elastic);
     return out;
   }
 
  private:
-  DEMV_INLINE static void evaluate_elastic_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
-    const Vec3 trial = out.f_start + df;
-    if (trial.squaredNorm() <= f_lim * f_lim) {
-      out.state = SlipState::stick;
-      out.lambda = 1.0;
-      out.f_elastic = trial;
-    } else if (out.f_start.squaredNorm() < f_lim * f_lim) {
-      out.state = SlipState::slip_inside_step;
-      out.lambda = slip_fraction(out.f_start, df, f_lim);
-      out.f_elastic = out.f_start + out.lambda * df;
-    } else {
-      out.state = SlipState::slip_from_start;
-      out.lambda = 0.0;
-      out.f_elastic = scale_to_magnitude(out.f_start, f_lim);
-    }
+  template <class L>
+  DEMV_INLINE static void evaluate_elastic_check(TangentialOutput<L>& out, const V3<L>& df, const V3<L>& fv,
+                                                 const L& f_lim) {
+    const V3<L> trial = out.f_start + df;
+    const L limit2 = f_lim * f_lim;
+    const Mask<L> stick = squared_norm(trial) <= limit2;
+    const Mask<L> inside = squared_norm(out.f_start) < limit2;
+    out.state = slip_state<L>(!stick, inside);
+    const Mask<L> onset = !stick && inside;
+    const L lambda_onset = any(onset) ? slip_fraction(out.f_start, df, f_lim) : L(0.0);
+    out.lambda = select(stick, L(1.0), select(inside, lambda_onset, L(0.0)));
+    out.f_elastic = select(stick, trial,
+                           select(inside, V3<L>(out.f_start + out.lambda * df), scale_to_magnitude(out.f_start, f_lim)));
     out.f_viscous = out.lambda * fv;
     out.force = out.f_elastic + out.f_viscous;
   }
 
-  DEMV_INLINE static void evaluate_total_check(TangentialOutput& out, const Vec3& df, const Vec3& fv, double f_lim) {
-    const Vec3 trial = out.f_start + df + fv;
+  template <class L>
+  DEMV_INLINE static void evaluate_total_check(TangentialOutput<L>& out, const V3<L>& df, const V3<L>& fv,
+                                               const L& f_lim) {
+    const V3<L> trial = out.f_start + df + fv;
+    const L limit2 = f_lim * f_lim;
     out.f_viscous = fv;
-    if (trial.squaredNorm() <= f_lim * f_lim) {
-      out.state = SlipState::stick;
-      out.lambda = 1.0;
-      out.f_elastic = out.f_start + df;
-      out.force = trial;
-      return;
-    }
-    const Vec3 start_total = out.f_start + fv;
-    if (start_total.squaredNorm() < f_lim * f_lim) {
-      out.state = SlipState::slip_inside_step;
-      out.lambda = slip_fraction(start_total, df, f_lim);
-    } else {
-      out.state = SlipState::slip_from_start;
-      out.lambda = 0.0;
-    }
-    out.force = scale_to_magnitude(trial, f_lim);
-    out.f_elastic = out.force - fv;
+    const Mask<L> stick = squared_norm(trial) <= limit2;
+    const V3<L> start_total = out.f_start + fv;
+    const Mask<L> inside = squared_norm(start_total) < limit2;
+    out.state = slip_state<L>(!stick, inside);
+    const Mask<L> onset = !stick && inside;
+    const L lambda_onset = any(onset) ? slip_fraction(start_total, df, f_lim) : L(0.0);
+    out.lambda = select(stick, L(1.0), select(inside, lambda_onset, L(0.0)));
+    const V3<L> at_limit = scale_to_magnitude(trial, f_lim);
+    out.force = select(stick, trial, at_limit);
+    out.f_elastic = select(stick, V3<L>(out.f_start + df), V3<L>(at_limit - fv));
   }
 };
 

@@ -94,8 +94,36 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"both_duration_and_steps", replaced("steps: 10", "steps: 10, duration: 1e-6"), {},
             {"time", "exactly one of duration"}},
         Bad{"vector_of_two", replaced("position: [-0.0011, 0, 0]", "position: [-0.0011, 0]"), {},
-            {"particles.0.position", "3 numbers"}}),
+            {"particles.0.position", "3 numbers"}},
+        // each sub-model reads its own fields (model/case/contact_section.h)
+        Bad{"kt_with_proposed", replaced("friction: 0.3", "friction: 0.3, kt: 1.0e4"), {},
+            {"contact.kt", "not read by tangential model 'proposed'", "tangential lammps_linear_history"}},
+        Bad{"kt_with_proposed_by_set", kGood, {"contact.kt=1.0e4"},
+            {"contact.kt", "not read by tangential model 'proposed'", "tangential lammps_linear_history"}},
+        Bad{"coulomb_check_with_liggghts_history", replaced("tangential: proposed", "tangential: liggghts_history, coulomb_check: total"), {},
+            {"contact.coulomb_check", "not read by tangential model 'liggghts_history'", "tangential proposed"}},
+        Bad{"friction_with_none", replaced("tangential: proposed", "tangential: none"), {},
+            {"contact.friction", "not read by tangential model 'none'", "tangential proposed", "tangential lammps_mindlin"}},
+        Bad{"kn_with_hertz", replaced("friction: 0.3", "friction: 0.3, kn: 1.0e5"), {},
+            {"contact.kn", "not read by normal model 'hertz'", "normal hooke"}},
+        Bad{"restitution_with_velocity_damping", replaced("friction: 0.3", "friction: 0.3, damping: velocity, damping_coefficient: 0.1"), {},
+            {"contact.restitution", "not read by damping model 'velocity'", "damping liggghts"}},
+        Bad{"friction_missing", replaced("friction: 0.3", "kt_over_kn: 1.0"), {},
+            {"contact.friction", "required by tangential model 'proposed'", "[0, inf)"}}),
     [](const auto& param_info) { return std::string(param_info.param.label); });
+
+TEST(GoodInput, AFieldOfTheFilesOwnModelIsIgnoredWhenASetChoosesAnother) {
+  // a case written for lammps_linear_history (constant kt) run with another model: its kt is not read
+  const std::string text = replaced("tangential: proposed", "tangential: lammps_linear_history, kt: 1.0e4");
+  EXPECT_NO_THROW(parse_case(text, "cases/good.yaml"));
+  const Case c = parse_case(text, "cases/good.yaml", {"contact.tangential=proposed"});
+  EXPECT_EQ(c.contact.model.tangential, kind_of<ProposedTangential>);
+  ASSERT_EQ(c.ignored_fields.size(), 1u);
+  EXPECT_EQ(c.ignored_fields[0].first, "contact.kt");
+  EXPECT_NE(c.ignored_fields[0].second.find("not read by tangential model 'proposed'"), std::string::npos);
+  // the same field given by --set is checked
+  EXPECT_THROW(parse_case(text, "cases/good.yaml", {"contact.tangential=proposed", "contact.kt=2.0e4"}), CaseError);
+}
 
 TEST(BadSet, TheErrorNamesTheSetArgument) {
   for (const std::string o : {"time.dt=abc", "time.dtx=1", "contact.tangential=foo", "contact.restitution=2"}) {
@@ -136,7 +164,7 @@ TEST(GoodInput, SetOverridesAnyField) {
   const Case c = parse_case(kGood, "cases/good.yaml",
                             {"contact.tangential=liggghts_history", "time.dt=2e-9", "particles.1.velocity=[0, 1, 0]",
                              "contact.limit_force=true", "output.every=5"});
-  EXPECT_EQ(c.contact.model.tangential, TangentialKind::liggghts_history);
+  EXPECT_EQ(c.contact.model.tangential, kind_of<LiggghtsHistoryTangential>);
   EXPECT_EQ(c.dt, 2e-9);
   EXPECT_EQ(c.particles[1].velocity, Vec3(0, 1, 0));
   EXPECT_TRUE(c.contact.limit_force);

@@ -42,7 +42,7 @@ TEST_P(HertzImpact, MatchesTheAnalyticalSolution) {
   const double dt = t_c / steps_per_contact;
   const double gap = 0.3 * v0 * dt;
   const long steps = static_cast<long>(1.5 * steps_per_contact) + 2;
-  const Case c = case_from(head_on_case("normal: hertz, tangential: none, restitution: 1.0, friction: 0.0", setup.a,
+  const Case c = case_from(head_on_case("normal: hertz, tangential: none, restitution: 1.0", setup.a,
                                         setup.b, setup.ra, setup.rb, v0, dt, steps, gap, setup.wall));
   const Captured run = run_captured(c);
   ASSERT_EQ(run.result.episodes.size(), 1u);

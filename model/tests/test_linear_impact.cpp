@@ -23,8 +23,7 @@ TEST_P(LinearImpact, RestitutionAndContactTime) {
   const double gamma = -2.0 * oracle::damping_ratio(e) * std::sqrt(m_eff * kn);
   const double t_c = std::numbers::pi / std::sqrt(kn / m_eff - std::pow(gamma / (2.0 * m_eff), 2));
   const double dt = t_c / 100.0;
-  const std::string contact = "normal: hooke, kn: " + num(kn) + ", tangential: none, restitution: " + num(e) +
-                              ", friction: 0.0";
+  const std::string contact = "normal: hooke, kn: " + num(kn) + ", tangential: none, restitution: " + num(e);
   const Case c = case_from(head_on_case(contact, kGlass, kGlass, r, r, v0, dt, 160, 0.3 * v0 * dt, wall));
   const Captured run = run_captured(c);
   ASSERT_EQ(run.result.episodes.size(), 1u);
@@ -56,8 +55,7 @@ TEST(LinearImpactStrongDamping, RestitutionErrorFallsWithDt) {
     std::vector<double> err;
     for (const int n : {100, 200, 400, 800}) {
       const double dt = t_c / n;
-      const std::string contact = "normal: hooke, kn: " + num(kn) + ", tangential: none, restitution: " + num(e) +
-                                  ", friction: 0.0";
+      const std::string contact = "normal: hooke, kn: " + num(kn) + ", tangential: none, restitution: " + num(e);
       const Captured run = run_captured(
           case_from(head_on_case(contact, kGlass, kGlass, r, r, v0, dt, static_cast<long>(1.6 * n), 0.3 * v0 * dt, false)));
       const auto& last = run.particles.back();

@@ -28,6 +28,7 @@
 #include <string>
 
 #include "oracle_formulas.h"
+#include "model/engine/model_registry.h"
 #include "test_support.h"
 
 namespace demv::testing {
@@ -149,8 +150,10 @@ struct Collision {
     std::string y = "name: property\ntime: {dt: " + num(t_c / divisions) + ", duration: " + num(duration) + "}\n";
     if (gravity) y += "gravity: " + v3(9.81 * wall_normal * -1.0) + "\n";
     y += "materials:\n" + mat("a", m1) + mat("b", m2);
+    // the friction only for a model that reads it (the registry's fields: `none` reads none)
+    const bool reads_friction = model_info(*tangential_kind(model)).reads("friction");
     y += "contact: {normal: " + std::string(hooke ? "hooke, kn: " + num(kn) : "hertz") + ", tangential: " + model +
-         ", restitution: " + num(restitution) + ", friction: " + num(friction) + "}\n";
+         ", restitution: " + num(restitution) + (reads_friction ? ", friction: " + num(friction) : std::string()) + "}\n";
     y += "particles:\n";
     const std::string p1 = particle(swap ? 2 : 1, "a", r1, x1, v1, w1);
     const std::string p2 = particle(swap ? 1 : 2, "b", r2, x2, v2, w2);

@@ -18,30 +18,55 @@ constexpr double kDt = 1.0e-7;  // s
 constexpr double kMu = 0.5;
 constexpr double kGammaT = 0.02;  // N s/m
 
-TangentialInput input(const Vec3& vt, double fn) {
-  TangentialInput in;
-  in.n = Vec3::UnitZ();
+/// One contact's input with Eigen vectors (converted to the kernel's scalar lane by evaluate).
+struct Input {
+  Vec3 n = Vec3::UnitZ();
+  Vec3 vt = Vec3::Zero();
+  double gamma_t = kGammaT;
+  double fn = 0.0;
+};
+
+Input input(const Vec3& vt, double fn) {
+  Input in;
   in.vt = vt;
-  in.dt = kDt;
-  in.kt = kKt;
-  in.gamma_t = kGammaT;
   in.fn = fn;
-  in.mu = kMu;
   return in;
 }
 
+/// The model's output with Eigen vectors.
+struct Output {
+  Vec3 force, f_start, f_elastic, f_viscous;
+  double lambda = 1.0;
+  SlipState state = SlipState::stick;
+};
+
 struct Step {
-  TangentialOutput out;
+  Output out;
   Vec3 stored;
 };
 
-Step evaluate(const ProposedTangential& m, const Vec3& f_e, const TangentialInput& in) {
+Step evaluate(const ProposedTangential& m, const Vec3& f_e, const Input& in) {
   std::array<double, 3> h{f_e.x(), f_e.y(), f_e.z()};
+  TangentialInput<double> tin;
+  tin.n = v3(in.n);
+  tin.vt = v3(in.vt);
+  tin.dt = kDt;
+  tin.kt = kKt;
+  tin.gamma_t = in.gamma_t;
+  tin.fn = in.fn;
+  tin.mu = kMu;
+  History<double, 3> history(h);
+  const TangentialOutput<double> o = m.evaluate(history, tin);
   Step s;
-  s.out = m.evaluate(std::span<double, 3>(h), in);
+  s.out = {eigen(o.force), eigen(o.f_start), eigen(o.f_elastic), eigen(o.f_viscous), o.lambda, o.state};
   s.stored = Vec3(h[0], h[1], h[2]);
   return s;
 }
+
+double friction_increment(const Vec3& f_start, const Vec3& f_end, const Vec3& vt, double dt, double kt) {
+  return demv::friction_increment(v3(f_start), v3(f_end), v3(vt), dt, kt);
+}
+double spring_energy(const Vec3& f, double kt) { return demv::spring_energy(v3(f), kt); }
 
 TEST(ProposedRegimes, StickTakesTheWholeIncrementAndTheViscousForce) {
   const ProposedTangential m;
@@ -109,7 +134,7 @@ TEST(ProposedRegimes, SlipFromTheStartKeepsTheDirectionWhileMoving) {
 
 TEST(ProposedRegimes, StoredForceIsRotatedIntoTheNewPlaneKeepingItsMagnitude) {
   const ProposedTangential m;
-  TangentialInput in = input(Vec3::Zero(), 10.0);
+  Input in = input(Vec3::Zero(), 10.0);
   in.n = Vec3(0.0, std::sin(0.01), std::cos(0.01));
   const Vec3 fe(0.0, 0.8, 0.0);
   const Step s = evaluate(m, fe, in);
@@ -135,7 +160,7 @@ TEST(PathologicalReversal, TotalCheckSlipsSuddenlyAndElasticCheckSticks) {
   const double v = 1.5;                  // |v_t| before and after the reversal
   const double gamma = 0.5;              // gamma v = 0.75 > 2 F_lim
   const Vec3 fe(-0.3, 0.0, 0.0);         // at the limit, opposing the old motion +x
-  TangentialInput in = input(Vec3(-v, 0.0, 0.0), fn);
+  Input in = input(Vec3(-v, 0.0, 0.0), fn);
   in.gamma_t = gamma;
   const double step_displacement = v * kDt;
 

@@ -11,6 +11,9 @@
 namespace demv {
 namespace {
 
+/// The kernel's solve for one contact (the scalar lane) on Eigen vectors.
+double slip_fraction(const Vec3& f, const Vec3& df, double f_lim) { return demv::slip_fraction(v3(f), v3(df), f_lim); }
+
 TEST(SlipFraction, MatchesClosedFormAndReachesTheLimit) {
   const Vec3 f(0.3, -0.2, 0.0);
   const Vec3 df(0.5, 0.4, 0.0);
@@ -76,8 +79,8 @@ TEST(SlipFraction, HugeAndTinyMagnitudesStayFinite) {
 TEST(ProposedModel, DegenerateInputsNeverProduceNonFiniteForces) {
   const ProposedTangential model;
   std::array<double, 3> h{0.0, 0.0, 0.0};
-  TangentialInput in;
-  in.n = Vec3::UnitZ();
+  TangentialInput<double> in;
+  in.n = v3(Vec3::UnitZ());
   in.dt = 1e-7;
   in.kt = 1e5;
   in.gamma_t = 0.01;
@@ -87,12 +90,13 @@ TEST(ProposedModel, DegenerateInputsNeverProduceNonFiniteForces) {
     for (const Vec3& vt : {Vec3(0, 0, 0), Vec3(1, 0, 0)}) {
       h = {0.0, 0.0, 1.0};  // exactly normal: no tangential direction to keep
       in.fn = fn;
-      in.vt = vt;
-      const TangentialOutput out = model.evaluate(std::span<double, 3>(h), in);
-      EXPECT_TRUE(out.force.allFinite()) << "fn=" << fn;
-      EXPECT_TRUE(out.f_elastic.allFinite());
+      in.vt = v3(vt);
+      History<double, 3> history(h);
+      const TangentialOutput<double> out = model.evaluate(history, in);
+      EXPECT_TRUE(eigen(out.force).allFinite()) << "fn=" << fn;
+      EXPECT_TRUE(eigen(out.f_elastic).allFinite());
       EXPECT_TRUE(std::isfinite(out.lambda));
-      EXPECT_LE(out.f_elastic.norm(), 0.3 * std::max(fn, 0.0) + 1e-15);
+      EXPECT_LE(norm(out.f_elastic), 0.3 * std::max(fn, 0.0) + 1e-15);
     }
   }
 }

@@ -1,20 +1,22 @@
-// tangential_model_proposed.h — `tangential proposed` for LIGGGHTS 3.8.0: the
-// proposed model of model/MODEL.md §4 as a LIGGGHTS tangential model, a thin
-// adapter around the kernel the native engine uses
-// (model/kernel/tangential_proposed.h: ProposedTangential::evaluate, with its
-// Coulomb check and slip fraction; model/kernel/tangential_ledger.h and
-// contact_frame.h for the energy ledger of MODEL.md §5).
+// tangential_model_demv.h — any kernel tangential model as a LIGGGHTS 3.8.0
+// tangential model: `tangential demv/NAME` (and `tangential proposed`), a thin
+// adapter around the kernel the native engine uses, the same for every model
+// (register_model.h specializes LIGGGHTS' TangentialModel<Id> with it, once per
+// line of model/kernel/tangential_models.txt).
 //
-//   history F_e (3), rotated into the tangent plane keeping its magnitude (§4.1)
-//   dF_e = -k_t v_t dt, F_v = -gamma_t v_t, F_lim = mu max(F_n, 0)      (§4.2)
-//   coulomb_check_total off: |F_e + dF_e| <= F_lim (§4.4), sub-step lambda (§4.3),
-//                           F_t = F_e + lambda F_v (§4.5)
-//   coulomb_check_total on : the total trial force is checked (§4.6)
-//   torque on i: -(R_i - delta/2) n x F_t, on j: -(R_j - delta/2) n x F_t
-//     (LIGGGHTS' cri, crj; the native `liggghts` arms, MODEL.md §1)
-// What LIGGGHTS gives the model: n (en), v_t (vtr), k_t and gamma_t of the
-// normal model (hertz: 8 G* a and -2 sqrt(5/6) beta sqrt(S_t m*); the
-// /stiffness models: as given), F_n (after limitForce), mu (coeffFrict).
+//   history: the model's own (its history_layout, model/kernel/model_info.h: a
+//     vector entry flips sign with the pair's order, a scalar does not), then the
+//     step of the last evaluation, then the ledger's values when it is on
+//   per evaluation: T::evaluate on the history with n (en), v_t, k_t and gamma_t of
+//     LIGGGHTS' normal model (hertz: 8 G* a and -2 sqrt(5/6) beta sqrt(S_t m*); the
+//     /stiffness models: as given), F_n (after limitForce), mu (coeffFrict) and
+//     a = sqrt(R* delta); v_t is LIGGGHTS' (vtr: arms R - delta/2) for a model of
+//     the liggghts arm convention, and the kernel's contact_velocity with the full
+//     radii for one of the lammps convention; the torque arms are the model's
+//     (contact_frame.h: cri, crj, or R at a wall)
+//     torque on i: -arm_i n x F_t, on j: -arm_j n x F_t
+//   a model with a Coulomb-check switch (contact.coulomb_check) takes the setting
+//     coulomb_check_total off|on
 //
 // energy_ledger on (ledger_atoms.h): per contact
 //   pe_normal = U(delta) (model/kernel/normal_elastic.h), pe_tangential =
@@ -32,11 +34,12 @@
 
 #include <cmath>
 #include <span>
+#include <string>
 
+#include "model/engine/model_registry.h"
 #include "model/kernel/contact_frame.h"
 #include "model/kernel/normal_elastic.h"
 #include "model/kernel/tangential_ledger.h"
-#include "model/kernel/tangential_proposed.h"
 
 #include "atom.h"
 #include "contact_models.h"
@@ -52,49 +55,64 @@
 namespace LIGGGHTS {
 namespace ContactModels {
 
-/// The id of `tangential proposed` (LIGGGHTS' own use 0, 1, 2 and 4; ids are 6 bits).
-static const int TANGENTIAL_PROPOSED = 40;
-
 /// The normal law of the contact model being built (set by the creators in
-/// register.cpp just before they construct it): the ledger's U(delta).
+/// register_model.h just before they construct it): the ledger's U(delta).
 enum class DemvNormalLaw { linear, hertz };
 inline DemvNormalLaw& demv_normal_law_being_built() {
   static DemvNormalLaw law = DemvNormalLaw::hertz;
   return law;
 }
 
-template <>
-class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
-  // contact history: the elastic force, the step of the last evaluation
-  enum : int { kFe = 0, kLastStep = 3, kBaseSize = 4 };
+/// The adapter of kernel model T (its LIGGGHTS id is the specialization's, register_model.h).
+template <class T>
+class DemvTangential : public TangentialModelBase {
+  static constexpr int kHistory = static_cast<int>(T::history_size);
+  static constexpr bool kLammpsArms = T::arms == demv::ArmConvention::lammps;
+  static constexpr std::size_t kForceAt = demv::history_offset_of(T::history_layout, demv::HistoryKind::elastic_force);
+  static constexpr std::size_t kElasticAt =
+      kForceAt < T::history_size ? kForceAt
+                                 : demv::history_offset_of(T::history_layout, demv::HistoryKind::shear_displacement);
+  // contact history: the model's, then the step of the last evaluation
+  enum : int { kLastStep = kHistory, kBaseSize = kHistory + 1 };
   // with the ledger, after the base: k_t and overlap of the last evaluation,
   // the normal of the last evaluation, its applied normal damping force and
   // tangential viscous force, their power with the half-step velocities of
-  // that evaluation, the full-step power of the step before, a pending flag
-  enum : int { kKtPrev = 0, kDeltaPrev, kN, kFdn = kN + 3, kFv, kPaN = kFv + 3, kPaT, kPfN, kPfT, kPending,
-               kLedgerSize };
+  // that evaluation, the full-step power of the step before, a pending flag,
+  // and the elastic force it left (the spring carried to the next step)
+  enum : int { kKtPrev = 0, kDeltaPrev, kN, kFdn = kN + 3, kFv, kPaN = kFv + 3, kPaT, kPfN, kPfT, kPending, kFePrev,
+               kLedgerSize = kFePrev + 3 };
 
  public:
-  TangentialModel(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
+  DemvTangential(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
       : TangentialModelBase(lmp, hsetup, c), cmb_(c), normal_law_(demv_normal_law_being_built()) {
-    offset_ = hsetup->add_history_value("demv_fe_x", "1");
-    hsetup->add_history_value("demv_fe_y", "1");
-    hsetup->add_history_value("demv_fe_z", "1");
-    hsetup->add_history_value("demv_last_step", "0");
+    static const char* axes[3] = {"x", "y", "z"};
+    int first = -1;
+    for (const demv::HistoryEntry& e : T::history_layout) {
+      for (std::size_t k = 0; k < e.size; ++k) {
+        const std::string name = "demv_" + std::string(e.name) + (e.size == 3 ? std::string("_") + axes[k] : "");
+        const int at = hsetup->add_history_value(name, e.size == 3 ? "1" : "0");
+        if (first < 0) first = at;
+      }
+    }
+    const int stamp = hsetup->add_history_value("demv_last_step", "0");
+    offset_ = first < 0 ? stamp : first;
   }
 
   void registerSettings(Settings& settings) override {
-    settings.registerOnOff("coulomb_check_total", coulomb_check_total_, false);
+    if constexpr (demv::HasCoulombCheck<T>) settings.registerOnOff("coulomb_check_total", coulomb_check_total_, false);
     settings.registerOnOff("energy_ledger", energy_ledger_, false);
   }
 
   void postSettings(IContactHistorySetup* hsetup, ContactModelBase*) override {
-    kernel_.check = coulomb_check_total_ ? demv::CoulombCheck::total : demv::CoulombCheck::elastic;
+    if constexpr (demv::HasCoulombCheck<T>)
+      kernel_.check = coulomb_check_total_ ? demv::CoulombCheck::total : demv::CoulombCheck::elastic;
     if (!energy_ledger_) return;
     static const char* names[kLedgerSize] = {"demv_kt_prev", "demv_delta_prev", "demv_n_x", "demv_n_y", "demv_n_z",
                                              "demv_fdn", "demv_fv_x", "demv_fv_y", "demv_fv_z", "demv_pa_n",
-                                             "demv_pa_t", "demv_pf_n", "demv_pf_t", "demv_pending"};
-    static const char* flips[kLedgerSize] = {"0", "0", "1", "1", "1", "0", "1", "1", "1", "0", "0", "0", "0", "0"};
+                                             "demv_pa_t", "demv_pf_n", "demv_pf_t", "demv_pending",
+                                             "demv_fe_prev_x", "demv_fe_prev_y", "demv_fe_prev_z"};
+    static const char* flips[kLedgerSize] = {"0", "0", "1", "1", "1", "0", "1", "1", "1", "0", "0", "0", "0", "0",
+                                             "1", "1", "1"};
     ledger_offset_ = hsetup->add_history_value(names[0], flips[0]);
     for (int k = 1; k < kLedgerSize; ++k) hsetup->add_history_value(names[k], flips[k]);
     demv::liggghts::ledger_atoms().connect(lmp);
@@ -104,9 +122,9 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
 
   void connectToProperties(PropertyRegistry& registry) override {
     registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
-    registry.connect("coeffFrict", coeffFrict_, "tangential_model proposed");
+    registry.connect("coeffFrict", coeffFrict_, "tangential_model demv");
     if (energy_ledger_ && force->newton_pair == 0 && comm->nprocs > 1 && !comm->ghost_velocity)
-      error->all(FLERR, "tangential proposed energy_ledger on needs ghost velocities (comm_modify vel yes)");
+      error->all(FLERR, "tangential demv energy_ledger on needs ghost velocities (comm_modify vel yes)");
   }
 
   void beginPass(SurfacesIntersectData&, ForceData&, ForceData&) override {
@@ -127,7 +145,7 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
     if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
     if (!scdata.contact_history || !scdata.computeflag) return;  // not a force pass: nothing changes
     double* const h = &scdata.contact_history[offset_];
-    if (energy_ledger_ && scdata.computeflag && scdata.shearupdate) book_separation(scdata, h);
+    if (energy_ledger_ && scdata.computeflag && scdata.shearupdate) book_separation(scdata);
     for (int k = 0; k < kBaseSize; ++k) h[k] = 0.0;
     if (energy_ledger_) {
       double* const l = &scdata.contact_history[ledger_offset_];
@@ -136,16 +154,22 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
   }
 
  private:
-  static demv::Vec3 vec(const double* p) { return demv::Vec3(p[0], p[1], p[2]); }
-  static void put(double* p, const demv::Vec3& v) {
-    p[0] = v.x();
-    p[1] = v.y();
-    p[2] = v.z();
+  using V = demv::V3<double>;
+  static V vec(const double* p) { return V(p[0], p[1], p[2]); }
+  static void put(double* p, const V& v) {
+    p[0] = v.x;
+    p[1] = v.y;
+    p[2] = v.z;
+  }
+  static void add_to(double* sum, const V& v, double scale) {
+    sum[0] += scale * v.x;
+    sum[1] += scale * v.y;
+    sum[2] += scale * v.z;
   }
 
-  /// The contact's frame and arms at an evaluation with overlap `delta` and normal n.
-  static demv::ContactFrame frame_of(const demv::Vec3& n, double delta, double ri, double rj, bool wall) {
-    demv::ContactFrame f;
+  /// The contact's frame at an evaluation with overlap `delta` and normal n.
+  static demv::ContactFrame<double> frame_of(const V& n, double delta, double ri, double rj, bool wall) {
+    demv::ContactFrame<double> f;
     f.n = n;
     f.overlap = delta;
     f.radius_i = ri;
@@ -155,12 +179,12 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
   }
 
   /// Relative velocity at the contact with the atoms' current velocities and the
-  /// geometry of an earlier evaluation (a wall is at rest).
-  demv::ContactVelocity velocity_now(int i, int j, bool wall, const demv::ContactFrame& f) const {
+  /// geometry of an earlier evaluation, with the model's arms (a wall is at rest).
+  demv::ContactVelocity<double> velocity_now(int i, int j, bool wall, const demv::ContactFrame<double>& f) const {
     double** v = atom->v;
     double** w = atom->omega;
-    const demv::Vec3 zero = demv::Vec3::Zero();
-    const demv::ContactArms arms = demv::contact_arms(f, demv::ArmConvention::liggghts);
+    const V zero{};
+    const demv::ContactArms<double> arms = demv::contact_arms(f, T::arms);
     return demv::contact_velocity(f, arms, vec(v[i]), wall ? zero : vec(v[j]), vec(w[i]), wall ? zero : vec(w[j]));
   }
 
@@ -168,10 +192,10 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
   /// mean of the half-step powers either side), booked by the trapezoidal rule.
   void book_pending_viscous(int i, int j, bool wall, double ri, double rj, double* l, double scale) {
     if (l[kPending] == 0.0) return;
-    const demv::ContactFrame f = frame_of(vec(l + kN), l[kDeltaPrev], ri, rj, wall);
-    const demv::ContactVelocity cv = velocity_now(i, j, wall, f);
+    const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], ri, rj, wall);
+    const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f);
     const double pb_n = -l[kFdn] * cv.vn;
-    const double pb_t = -vec(l + kFv).dot(cv.vt);
+    const double pb_t = -demv::dot(vec(l + kFv), cv.vt);
     const double pf_n = 0.5 * (l[kPaN] + pb_n);
     const double pf_t = 0.5 * (l[kPaT] + pb_t);
     const double half_dt = 0.5 * update->dt;
@@ -183,7 +207,7 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
     l[kPending] = 0.0;
   }
 
-  void book_separation(SurfacesCloseData& scdata, double* h) {
+  void book_separation(SurfacesCloseData& scdata) {
     double* const l = &scdata.contact_history[ledger_offset_];
     if (l[kPending] == 0.0) return;
     const int i = scdata.i;
@@ -191,17 +215,30 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
     const bool wall = scdata.is_wall;
     const double scale = wall ? scdata.area_ratio : 1.0;
     const double rj = wall ? 0.0 : atom->radius[j];
-    const demv::ContactFrame f = frame_of(vec(l + kN), l[kDeltaPrev], atom->radius[i], rj, wall);
-    const demv::Vec3 du = update->dt * velocity_now(i, j, wall, f).vt;
+    const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], atom->radius[i], rj, wall);
+    const V du = update->dt * velocity_now(i, j, wall, f).vt;
     book_pending_viscous(i, j, wall, atom->radius[i], rj, l, scale);
     auto& atoms = demv::liggghts::ledger_atoms();
     // the last full-step power counts half a step more (contact_book.h end_broken)
     const double half_dt = 0.5 * update->dt;
     atoms.add(demv::liggghts::kDissNormal, i, j, wall, scale * half_dt * l[kPfN]);
     atoms.add(demv::liggghts::kDissTangential, i, j, wall, scale * half_dt * l[kPfT]);
-    const demv::Vec3 f_prev = vec(h + kFe);
+    const V f_prev = vec(l + kFePrev);
     atoms.add(demv::liggghts::kLostAtSeparation, i, j, wall,
-              scale * (demv::spring_energy(f_prev, l[kKtPrev]) - 0.5 * f_prev.dot(du)));
+              scale * (demv::spring_energy(f_prev, l[kKtPrev]) - 0.5 * demv::dot(f_prev, du)));
+  }
+
+  /// v_t of the model's arm convention: LIGGGHTS' own (R - delta/2), or the full radii.
+  static V tangential_velocity(const SurfacesIntersectData& sidata, const demv::ContactFrame<double>& f) {
+    if constexpr (kLammpsArms) {
+      const V zero{};
+      const demv::ContactArms<double> arms = demv::contact_arms(f, T::arms);
+      return demv::contact_velocity(f, arms, vec(sidata.v_i), vec(sidata.v_j), vec(sidata.omega_i),
+                                    sidata.is_wall ? zero : vec(sidata.omega_j))
+          .vt;
+    } else {
+      return V(sidata.vtr1, sidata.vtr2, sidata.vtr3);
+    }
   }
 
   template <bool Ledger>
@@ -219,37 +256,43 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
     }
     h[kLastStep] = step;
 
-    const demv::Vec3 n(sidata.en[0], sidata.en[1], sidata.en[2]);
-    const demv::Vec3 vt(sidata.vtr1, sidata.vtr2, sidata.vtr3);
-    demv::TangentialInput in;
+    const bool wall = sidata.is_wall;
+    const V n(sidata.en[0], sidata.en[1], sidata.en[2]);
+    const demv::ContactFrame<double> frame = frame_of(n, sidata.deltan, sidata.radi, sidata.radj, wall);
+    const V vt = tangential_velocity(sidata, frame);
+    const double r_eff = wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+    demv::TangentialInput<double> in;
     in.n = n;
     in.vt = vt;
     in.dt = update->dt;
     in.kt = sidata.kt;
+    in.a = std::sqrt(r_eff * sidata.deltan);
     in.gamma_t = sidata.gammat;
     in.fn = sidata.Fn;
     in.mu = coeffFrict_[sidata.itype][sidata.jtype];
     in.update_history = update_history;
-    const double f_prev2 = Ledger ? vec(h + kFe).squaredNorm() : 0.0;  // the spring carried from the last step
-    const demv::TangentialOutput out = kernel_.evaluate(std::span<double, 3>(h + kFe, 3), in);
+    demv::History<double, T::history_size> history(std::span<double, T::history_size>(h, T::history_size));
+    const demv::TangentialOutput<double> out = kernel_.evaluate(history, in);
 
-    const demv::Vec3 tor = n.cross(out.force);
-    const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
-    for (int k = 0; k < 3; ++k) {
-      i_forces.delta_F[k] += scale * out.force[k];
-      i_forces.delta_torque[k] -= scale * sidata.cri * tor[k];
+    const V tor = demv::cross(n, out.force);
+    const double scale = wall ? sidata.area_ratio : 1.0;
+    double arm_i = sidata.cri, arm_j = sidata.crj;
+    if constexpr (kLammpsArms) {
+      const demv::ContactArms<double> arms = demv::contact_arms(frame, T::arms);
+      arm_i = arms.torque_i;
+      arm_j = arms.torque_j;
     }
-    if (!sidata.is_wall) {
-      for (int k = 0; k < 3; ++k) {
-        j_forces.delta_F[k] -= out.force[k];
-        j_forces.delta_torque[k] -= sidata.crj * tor[k];
-      }
+    add_to(i_forces.delta_F, out.force, scale);
+    add_to(i_forces.delta_torque, tor, -scale * arm_i);
+    if (!wall) {
+      add_to(j_forces.delta_F, out.force, -1.0);
+      add_to(j_forces.delta_torque, tor, -arm_j);
     }
-    if constexpr (Ledger) book(sidata, f_prev2, out, vt, update_history, scale);
+    if constexpr (Ledger) book(sidata, out, vt, update_history, scale);
   }
 
-  void book(const SurfacesIntersectData& sidata, double f_prev2, const demv::TangentialOutput& out,
-            const demv::Vec3& vt, bool update_history, double scale) {
+  void book(const SurfacesIntersectData& sidata, const demv::TangentialOutput<double>& out, const V& vt,
+            bool update_history, double scale) {
     using namespace demv::liggghts;
     double* const l = &sidata.contact_history[ledger_offset_];
     const int i = sidata.i;
@@ -269,15 +312,16 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
 
     const double rj = wall ? 0.0 : sidata.radj;
     if (update_history) {
+      const double f_prev2 = demv::squared_norm(vec(l + kFePrev));  // the spring carried from the last step
       atoms.add(kCoupling, i, j, wall, scale * demv::coupling_increment(f_prev2, l[kKtPrev], kt));
       atoms.add(kDissFriction, i, j, wall, scale * demv::friction_increment(out.f_start, out.f_elastic, vt, update->dt, kt));
       book_pending_viscous(i, j, wall, sidata.radi, rj, l, scale);
     } else if (l[kPending] != 0.0) {
       // set-up of a later run: the velocities are the full-step ones
-      const demv::ContactFrame f = frame_of(vec(l + kN), l[kDeltaPrev], sidata.radi, rj, wall);
-      const demv::ContactVelocity cv = velocity_now(i, j, wall, f);
+      const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], sidata.radi, rj, wall);
+      const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f);
       const double pf_n = -l[kFdn] * cv.vn;
-      const double pf_t = -vec(l + kFv).dot(cv.vt);
+      const double pf_t = -demv::dot(vec(l + kFv), cv.vt);
       atoms.add(kDissNormal, i, j, wall, scale * 0.5 * update->dt * (l[kPfN] + pf_n));
       atoms.add(kDissTangential, i, j, wall, scale * 0.5 * update->dt * (l[kPfT] + pf_t));
       l[kPfN] = pf_n;
@@ -287,7 +331,7 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
     // this evaluation's viscous forces and their power with its (half-step) velocities
     const double f_damping = sidata.Fn - sidata.kn * delta;
     const double pa_n = -f_damping * sidata.vn;
-    const double pa_t = -out.f_viscous.dot(vt);
+    const double pa_t = -demv::dot(out.f_viscous, vt);
     if (update_history) {
       l[kPaN] = pa_n;
       l[kPaT] = pa_t;
@@ -300,14 +344,15 @@ class TangentialModel<TANGENTIAL_PROPOSED> : public TangentialModelBase {
     }
     l[kKtPrev] = kt;
     l[kDeltaPrev] = delta;
-    put(l + kN, demv::Vec3(sidata.en[0], sidata.en[1], sidata.en[2]));
+    put(l + kN, V(sidata.en[0], sidata.en[1], sidata.en[2]));
     l[kFdn] = f_damping;
     put(l + kFv, out.f_viscous);
+    put(l + kFePrev, out.f_elastic);
   }
 
   class ContactModelBase* cmb_;
   DemvNormalLaw normal_law_;
-  demv::ProposedTangential kernel_;
+  T kernel_{};
   double** coeffFrict_ = nullptr;
   int offset_ = -1;
   int ledger_offset_ = -1;
