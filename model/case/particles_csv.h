@@ -2,6 +2,10 @@
 //
 // Header: id,material,radius,x,y,z with, optionally, vx,vy,vz,wx,wy,wz (in any
 // order; unknown columns are refused). One particle a line; numbers in SI units.
+// RFC 4180 quoting ("glass", "" for a quote inside quotes, commas inside
+// quotes; header names too), LF or CRLF line ends and a UTF-8 byte-order mark
+// as the file's first bytes are read; a value never spans lines (a quote open
+// at the end of its line is refused). cases/README.md (particles_file).
 #pragma once
 
 #include <istream>
