@@ -92,10 +92,13 @@ void split(std::string_view line, std::string& scratch, std::vector<std::string_
       const std::size_t comma = line.find(',', after);
       const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
       check_bom(start, end);
-      if (after < line.size() && line[after] != ',')
-        fail(after, "text '" + std::string(line.substr(after, end - after)) +
+      if (after < line.size() && line[after] != ',') {
+        std::string_view text = line.substr(after, end - after);
+        while (trailing_blank(text.back())) text.remove_suffix(1);  // text starts with a byte that is not blank
+        fail(after, "text '" + std::string(text) +
                         "' after the quote that closes this value (valid: a comma or the end of the line after a quoted "
                         "value; \"\" inside the quotes for a quote)");
+      }
       out.push_back(escaped ? std::string_view(scratch.data() + first, used - first)
                             : line.substr(open + 1, close - open - 1));
       if (after == line.size()) return;
@@ -109,12 +112,13 @@ void split(std::string_view line, std::string& scratch, std::vector<std::string_
     while (!cell.empty() && trailing_blank(cell.back())) cell.remove_suffix(1);
     const std::size_t quote = cell.find('"');
     if (quote != std::string_view::npos) {
-      std::string quoted = "\"";
-      for (const char c : cell) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-      quoted += '"';
-      fail(static_cast<std::size_t>(cell.data() - line.data()) + quote,
-           "'" + std::string(cell) + "': a quote inside a value that is not quoted (valid: the whole value in quotes, "
-           "the quote doubled: " + quoted + ")");
+      // appended, not operator+: g++ 12 -O2 warns falsely (-Wrestrict) on "'" + std::string(...)
+      std::string problem = "'";
+      problem.append(cell).append("': a quote inside a value that is not quoted (valid: the whole value in quotes, "
+                                  "the quote doubled: \"");
+      for (const char c : cell) problem.append(c == '"' ? "\"\"" : std::string_view(&c, 1));
+      problem.append("\")");
+      fail(static_cast<std::size_t>(cell.data() - line.data()) + quote, problem);
     }
     out.push_back(cell);
     if (comma == std::string_view::npos) return;

@@ -227,8 +227,8 @@ TEST(ParticlesCsvQuoting, MalformedQuotingAndMisplacedBomsAreRefusedWithTheLineA
       " after the quote that closes this value (valid: a comma or the end of the line after a quoted value; \"\" "
       "inside the quotes for a quote)";
   EXPECT_EQ(refusal(h + "1,\"gl\"ass,1e-3,0,0,0\n"), "q.csv: field 'line 2 column material': character 7: text 'ass'" + after);
-  EXPECT_EQ(refusal(h + "1,\"glass\" x ,1e-3,0,0,0\n"),
-            "q.csv: field 'line 2 column material': character 11: text 'x '" + after);
+  EXPECT_EQ(refusal(h + "1,\"glass\" x \r,1e-3,0,0,0\n"),
+            "q.csv: field 'line 2 column material': character 11: text 'x'" + after);
   EXPECT_EQ(refusal("id,material,\"radius\"x,x,y,z\n"), "q.csv: field 'line 1 field 3': character 21: text 'x'" + after);
   // characters, not bytes: the e-acute is two bytes and one character
   EXPECT_EQ(refusal(h + "1,\"\xC3\xA9\"x,1e-3,0,0,0\n"), "q.csv: field 'line 2 column material': character 6: text 'x'" + after);
