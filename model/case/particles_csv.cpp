@@ -32,8 +32,8 @@ std::size_t character(std::string_view line, std::size_t at) {
 
 /// One line into its values (RFC 4180 quoting; a record is one line):
 /// - an unquoted value is the text between two commas, spaces and tabs trimmed
-///   before it and spaces, tabs and carriage returns after it (the bytes read
-///   before quoting was); a quote inside it is refused;
+///   before it and spaces, tabs and carriage returns after it (as before
+///   quoting was read); a quote inside it is refused;
 /// - a value whose first byte after spaces and tabs is `"` is quoted: its text
 ///   is every byte up to the closing `"` (commas and spaces too), `""` inside
 ///   it being one `"`; only spaces, tabs and carriage returns may follow the
