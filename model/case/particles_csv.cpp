@@ -94,7 +94,7 @@ void split(std::string_view line, std::string& scratch, std::vector<std::string_
       check_bom(start, end);
       if (after < line.size() && line[after] != ',') {
         std::string_view text = line.substr(after, end - after);
-        while (trailing_blank(text.back())) text.remove_suffix(1);  // text starts with a byte that is not blank
+        while (!text.empty() && trailing_blank(text.back())) text.remove_suffix(1);
         fail(after, "text '" + std::string(text) +
                         "' after the quote that closes this value (valid: a comma or the end of the line after a quoted "
                         "value; \"\" inside the quotes for a quote)");
