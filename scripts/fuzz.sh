@@ -32,6 +32,9 @@ for f in cases/normal_binary_hertz.yaml cases/oblique_wall_45.yaml; do
     > "$build/corpus/fuzz_case/seed_set_$(basename "$f")"
 done
 for f in cases/*/*.csv; do head -c 4000 "$f" | sed '$d' > "$build/corpus/fuzz_particles_csv/seed_$(basename "$f")"; done
+# and a spreadsheet's export: a byte-order mark, CRLF, quoted names and values, "" for a quote
+printf '\xef\xbb\xbf"id","material","radius","x","y","z","vx"\r\n"1","gl""ass, blue","1e-3","0","0","0","-0.5"\r\n2,glass,1e-3,0.01,0,0,0\r\n' \
+  > "$build/corpus/fuzz_particles_csv/seed_quoted.csv"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
