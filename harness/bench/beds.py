@@ -8,7 +8,9 @@
 * `jittered_lattice`: a simple-cubic lattice with a seeded uniform jitter (numpy's PCG64), for
   the collapse and for the small bed's settling;
 * `write_particles_csv` / `read_particles_csv`: the case format, numbers as the shortest text that
-  reads back to the same double.
+  reads back to the same double;
+* `pair_overlaps`: the overlaps of the touching pairs of a bed of one radius (periodic images), for the
+  typical overlap that reference/bench_inputs.py maps LAMMPS gran/hertz/history's damping at.
 
     /usr/bin/python3 -m harness.bench.beds convert SRC.data[.gz] DEST.csv [--material NAME]
 
@@ -227,6 +229,63 @@ def min_image_max_distance(a: np.ndarray, b: np.ndarray, lengths, periodic) -> f
         if periodic[axis]:
             d[:, axis] -= lengths[axis] * np.round(d[:, axis] / lengths[axis])
     return float(np.sqrt((d * d).sum(axis=1)).max()) if len(d) else float("nan")
+
+
+def pair_overlaps(x: np.ndarray, radius: float, lengths, periodic) -> np.ndarray:
+    """The overlaps 2R - |x_i - x_j| of every touching pair (each pair once) of spheres of one radius,
+    the nearest image along the periodic axes (`lengths`: the box; only its periodic axes are read).
+    Cells of at least 2R per axis, the 27 around each sphere's; the pairs are deduplicated, so a box of
+    fewer than three cells along a periodic axis is counted right too."""
+    x = np.asarray(x, float)
+    n = len(x)
+    cut = 2.0 * float(radius)
+    if n < 2:
+        return np.zeros(0)
+    cells = np.empty((n, 3), np.int64)
+    ncell = []
+    for a in range(3):
+        if periodic[a]:
+            m = max(1, int(lengths[a] // cut))
+            cells[:, a] = np.floor(np.mod(x[:, a], lengths[a]) / (lengths[a] / m)).astype(np.int64) % m
+        else:
+            lo = x[:, a].min()
+            m = int((x[:, a].max() - lo) // cut) + 1
+            cells[:, a] = np.minimum(((x[:, a] - lo) // cut).astype(np.int64), m - 1)
+        ncell.append(m)
+
+    def key(c):
+        return (c[:, 2] * ncell[1] + c[:, 1]) * ncell[0] + c[:, 0]
+
+    order = np.argsort(key(cells), kind="stable")
+    sorted_keys = key(cells)[order]
+    every = np.arange(ncell[0] * ncell[1] * ncell[2])
+    start = np.searchsorted(sorted_keys, every)
+    count = np.searchsorted(sorted_keys, every, side="right") - start
+    found = []
+    for shift in np.array(np.meshgrid((-1, 0, 1), (-1, 0, 1), (-1, 0, 1))).T.reshape(-1, 3):
+        nb = cells + shift
+        ok = np.ones(n, bool)
+        for a in range(3):
+            if periodic[a]:
+                nb[:, a] %= ncell[a]
+            else:
+                ok &= (nb[:, a] >= 0) & (nb[:, a] < ncell[a])
+        i = np.nonzero(ok)[0]
+        c = key(nb[i])
+        cnt = count[c]
+        i_rep = np.repeat(i, cnt)
+        within = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        j = order[np.repeat(start[c], cnt) + within]
+        keep = i_rep < j
+        found.append(i_rep[keep] * n + j[keep])
+    pairs = np.unique(np.concatenate(found))
+    i, j = pairs // n, pairs % n
+    d = x[j] - x[i]
+    for a in range(3):
+        if periodic[a]:
+            d[:, a] -= lengths[a] * np.round(d[:, a] / lengths[a])
+    r = np.sqrt((d * d).sum(axis=1))
+    return cut - r[r < cut]
 
 
 def main(argv: Optional[List[str]] = None) -> int:

@@ -127,6 +127,20 @@ class Beds(unittest.TestCase):
             self.assertEqual(pair_count(t.x, 1e-3, big), nx * ny * small)
             self.assertEqual(beds.min_image_max_distance(t.x[:n], x, big + (0.1,), (True, True, False)), 0.0)
 
+    def test_pair_overlaps_match_brute_force(self):
+        rng = np.random.Generator(np.random.PCG64(5))
+        for lengths, n in (((8e-3, 6e-3), 60), ((5e-3, 4.5e-3), 20)):  # the second box: two cells along x, y
+            x = np.column_stack([rng.uniform(0, lengths[0], n), rng.uniform(0, lengths[1], n),
+                                 rng.uniform(1e-3, 5e-3, n)])
+            ov = beds.pair_overlaps(x, 1e-3, lengths + (0.1,), (True, True, False))
+            self.assertEqual(len(ov), pair_count(x, 1e-3, lengths))
+            d = x[:, None, :] - x[None, :, :]
+            for a in (0, 1):
+                d[..., a] -= lengths[a] * np.round(d[..., a] / lengths[a])
+            r = np.sqrt((d * d).sum(axis=2))[np.triu_indices(n, 1)]
+            np.testing.assert_allclose(np.sort(ov), np.sort(2e-3 - r[r < 2e-3]), rtol=0, atol=1e-18)
+        self.assertEqual(len(beds.pair_overlaps(x[:1], 1e-3, (1, 1, 1), (True, True, False))), 0)
+
     def test_min_image_distance(self):
         a = np.array([[0.0001, 0.5, 0.2]])
         b = np.array([[0.9999, 0.5, 0.2]])
