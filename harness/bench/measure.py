@@ -5,7 +5,9 @@ native    `demv run CASE --out DIR --set contact.tangential=M --set output.energ
           the numbers from summary.json "performance" (loop time, contacts, coordination, energy),
           the final positions from DIR/final.csv (id,x,y,z).
 liggghts  LIGGGHTS 3.8.0 `tangential history`, or `tangential proposed` (the plugin of model/liggghts,
-          preloaded; `energy_ledger` off or on), lammps: LAMMPS `pair granular` Hertz-Mindlin (the inputs
+          preloaded; `energy_ledger` off or on), lammps: LAMMPS `pair granular` Hertz-Mindlin and
+          `pair_style gran/hertz/history` (model lammps_gran_hertz_history: constants chosen to be
+          close to the case's physics, not exact; its run folder keeps them as mapping.json) (the inputs
           of reference/bench_inputs.py), `mpirun -np N` for N > 1 ranks. The loop time is the code's
           own "Loop time of X on N procs for S steps" (no start-up, no reading of the data file); the
           contacts are sampled by the thermo output every K steps (the mean over the samples of steps
@@ -15,6 +17,7 @@ Peak memory: the largest resident set (VmHWM) of the process and its descendants
 largest rank), polled, in MiB. A run is killed (its process group) after `timeout` seconds.
 A run that fails returns a RunFailure with the tail of its log; nothing is raised.
 """
+import dataclasses
 import json
 import math
 import os
@@ -35,6 +38,11 @@ from reference import bench_inputs, code_runner
 
 #: the tangential model each reference code runs in the benchmark
 REFERENCE_MODEL = {"liggghts": "liggghts_history", "lammps": "lammps_mindlin"}
+#: LAMMPS' specialised gran/hertz/history (bench.csv model; not a model of the registry: the scene is
+#: resolved with RESOLVE_MODEL's and reference/bench_inputs.py takes the material numbers from it)
+GRAN_HERTZ_HISTORY = bench_inputs.GRAN_HERTZ_HISTORY
+RESOLVE_MODEL = {GRAN_HERTZ_HISTORY: "lammps_mindlin"}
+GRAN_MAPPING_FILE = "mapping.json"
 MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1", "OMP_NUM_THREADS": "1"}
 NATIVE_OUT = "out"
 FINAL_CSV = "final.csv"
@@ -344,11 +352,26 @@ def reference_command(code: str, ranks: int) -> List[str]:
     return cmd
 
 
-def write_reference_inputs(code: str, case, steps: int, run_dir: Path, ledger: bool = False) -> int:
-    """Writes the data file and the input script into run_dir; returns the thermo interval."""
+def resolve_model(config: Config) -> str:
+    """The tangential model the scene is resolved with (`demv resolve --set contact.tangential=M`) for a
+    configuration: native runs set their own model on the command line (the case's is read as
+    proposed); gran/hertz/history takes the numbers of the case as lammps_mindlin resolves it."""
+    if config.code == "native":
+        return "proposed"
+    return RESOLVE_MODEL.get(config.model, config.model)
+
+
+def write_reference_inputs(code: str, case, steps: int, run_dir: Path, ledger: bool = False,
+                           model: Optional[str] = None) -> int:
+    """Writes the data file and the input script into run_dir (for gran/hertz/history also its constants,
+    mapping.json); returns the thermo interval."""
     every = bench_inputs.thermo_every_for(steps)
     if code == "liggghts":
         data, script = bench_inputs.liggghts(case, steps, every, ledger=ledger)
+    elif model == GRAN_HERTZ_HISTORY:
+        data, script, constants = bench_inputs.lammps_gran_hertz_history(case, steps, every)
+        (run_dir / GRAN_MAPPING_FILE).write_text(json.dumps([dataclasses.asdict(c) for c in constants], indent=1)
+                                                 + "\n")
     else:
         data, script = bench_inputs.lammps(case, steps, every)
     (run_dir / bench_inputs.DATA_FILE).write_text(data)
@@ -365,7 +388,7 @@ def run_reference(case, config: Config, steps: int, run_dir: Path, timeout: floa
         cmd = reference_command(config.code, config.threads)
         if config.code == "liggghts" and config.model == "proposed":
             env["LD_PRELOAD"] = str(code_runner.plugin_path())  # `tangential proposed`: model/liggghts
-        every = write_reference_inputs(config.code, case, steps, run_dir, ledger=config.ledger)
+        every = write_reference_inputs(config.code, case, steps, run_dir, ledger=config.ledger, model=config.model)
     except HarnessError as e:
         return RunFailure(config, str(e))
     pr = run_process(cmd, run_dir, timeout, env=env)
@@ -390,6 +413,8 @@ def run_reference(case, config: Config, steps: int, run_dir: Path, timeout: floa
     mean, coordination, ke = thermo_physics(parse_thermo(text), n)
     m = Measured(config, n, steps, loop.seconds, mean, coordination, ke, pr.peak_rss_mb,
                  notes=[f"contacts sampled every {every} steps"])
+    if config.model == GRAN_HERTZ_HISTORY:
+        m.notes.append("approximate physics: gamma_n for e at the typical overlap only (reference/bench_inputs.py)")
     final = run_dir / bench_inputs.FINAL_DUMP
     m.final_positions = final if final.exists() else None
     return m

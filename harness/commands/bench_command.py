@@ -11,7 +11,10 @@ settled_bed_100k, collapse_10k (default: all). Per scene and thread count:
   liggghts  LIGGGHTS 3.8.0 `tangential history` on N MPI ranks, and `tangential proposed` (the plugin of
             model/liggghts, preloaded) with its energy_ledger off and on;
   lammps    LAMMPS `pair granular` hertz/material + tsuji + mindlin (the verification mapping, matched to
-            LIGGGHTS' damping; native name lammps_mindlin) on N MPI ranks.
+            LIGGGHTS' damping; native name lammps_mindlin), and LAMMPS' specialised `pair_style
+            gran/hertz/history` with `fix wall/gran hertz/history` (model lammps_gran_hertz_history: Kn,
+            Kt exact, gamma_n chosen for e at the bed's typical overlap, so approximate; a peer for
+            speed, its physics judged by the physics columns; reference/bench_inputs.py), on N MPI ranks.
 Each run is repeated K times (default 3) and the fastest kept. wall_seconds is the loop time alone
 (native: summary.json performance.loop_seconds; reference codes: their "Loop time"), no start-up.
 --steps overrides the scene's own step count.
@@ -74,7 +77,7 @@ def _items(text, valid, what):
 def configs_for(scene: str, codes, threads):
     """The runs of a scene, in order: per thread count native liggghts_history (ledger off), proposed
     (off, on), then LIGGGHTS (`tangential history`, then `tangential proposed` with the plugin, its
-    energy_ledger off and on), then LAMMPS."""
+    energy_ledger off and on), then LAMMPS (`pair granular` Hertz-Mindlin, then gran/hertz/history)."""
     out = []
     for t in threads:
         if "native" in codes:
@@ -86,6 +89,9 @@ def configs_for(scene: str, codes, threads):
             if code == "liggghts" and code in codes:
                 # `tangential proposed` in LIGGGHTS (the plugin, model/liggghts), its ledger off and on
                 out += [Config(scene, "liggghts", "proposed", False, t), Config(scene, "liggghts", "proposed", True, t)]
+            if code == "lammps" and code in codes:
+                # LAMMPS' specialised pair_style gran/hertz/history (approximate constants)
+                out.append(Config(scene, "lammps", measure.GRAN_HERTZ_HISTORY, False, t))
     return out
 
 
@@ -205,7 +211,7 @@ def run(args):
             if args.resume and config.key() in finished:
                 _print(f"{scene:18s} {config.label:45s} finished earlier (--resume)")
                 continue
-            model = config.model if config.code != "native" else "proposed"
+            model = measure.resolve_model(config)
             try:
                 if model not in resolved_by_model:
                     resolved_by_model[model] = measure.resolve_for(case_file, model)

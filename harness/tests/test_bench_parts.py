@@ -1,4 +1,7 @@
-"""harness bench's pure parts: the beds (conversion, tiling, lattice), the log parsing, the bench.csv columns."""
+"""harness bench's pure parts: the beds (conversion, tiling, lattice, overlaps), the log parsing, the bench.csv columns,
+the LAMMPS gran/hertz/history input (its text and constants, no run) and the ratio tables."""
+import dataclasses
+import json
 import math
 import tempfile
 import unittest
@@ -6,8 +9,11 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.bench import beds, measure, tables
+from harness.bench import beds, measure, scenes, tables
 from harness.commands import bench_command
+from harness.core.errors import HarnessError
+from harness.core.resolved_case import Material, PairParameters, Particle, ResolvedCase, Wall
+from reference import bench_inputs
 
 DATA = """LAMMPS data file via write_data, version 29 Sep 2021, timestep = 50000
 
@@ -213,7 +219,177 @@ class Csv(unittest.TestCase):
         self.assertEqual([(c.code, c.model, c.ledger, c.threads) for c in cs[:4]],
                          [("native", "liggghts_history", False, 1), ("native", "proposed", False, 1),
                           ("native", "proposed", True, 1), ("lammps", "lammps_mindlin", False, 1)])
-        self.assertEqual(len(cs), 8)
+        self.assertEqual([(c.code, c.model, c.threads) for c in cs if c.code == "lammps"],
+                         [("lammps", "lammps_mindlin", 1), ("lammps", "lammps_gran_hertz_history", 1),
+                          ("lammps", "lammps_mindlin", 2), ("lammps", "lammps_gran_hertz_history", 2)])
+        self.assertEqual(len(cs), 10)
+
+
+E, NU, RHO, R = 5.0e7, 0.25, 2500.0, 1.0e-3
+E_STAR = E / (2.0 * (1.0 - NU * NU))                  # one material: E* = E / (2 (1 - nu^2))
+G_STAR = E / (2.0 * (1.0 + NU)) / (2.0 * (2.0 - NU))  # G* = G / (2 (2 - nu))
+MASS = RHO * 4.0 / 3.0 * math.pi * R ** 3
+BOX = 8e-3
+
+
+def bed_case(limit_force=False, second_material=False):
+    """A hand-made resolved case of the bench's kind (what `demv resolve` gives): 4 spheres in a periodic
+    box on a bottom wall; pair overlaps 1.0 and 1.5 um (the second across the periodic x face), two
+    spheres on the wall with 0.5 um."""
+    lnb = math.log(0.9)
+    beta = lnb / math.sqrt(lnb * lnb + math.pi * math.pi)
+    pp = PairParameters(normal="hertz", damping="liggghts", kn=0.0, youngs_eff=E_STAR, shear_eff=G_STAR, beta=beta,
+                        damping_coefficient=0.0, kt_factor=1.0, tangential_damping_ratio=None,
+                        limit_force=limit_force)
+    z = R - 0.5e-6
+    pos = [(2e-3, 2e-3, z), (2e-3 + 2 * R - 1.0e-6, 2e-3, z), (0.5e-3, 6e-3, 5e-3),
+           (0.5e-3 + BOX - (2 * R - 1.5e-6), 6e-3, 5e-3)]
+    particles = [Particle(k, k + 1, 1 if (second_material and k == 3) else 0, R, MASS, list(x), [0.0, 0.0, 0.0],
+                          [0.0, 0.0, 0.0]) for k, x in enumerate(pos)]
+    materials = [Material("bead", E, NU, RHO), Material("other", E, NU, RHO)]
+    case = {"domain": {"lo": [0, 0, 0], "hi": [BOX, BOX, 0.1], "periodic": [True, True, False]},
+            "neighbor": {"skin": 1e-4}}
+    return ResolvedCase(file="bed.yaml", name="bed", case_json_text="{}", case=case, dt=1e-6, steps=100,
+                        output_every=100, output_energy=False, tangential="lammps_mindlin", coulomb_check="elastic",
+                        materials=materials, particles=particles, walls=[Wall(0, [0, 0, 0], [0, 0, 1], 0)],
+                        pairs=[[pp, pp], [pp, pp]], friction=0.3, gravity=[0.0, 0.0, -9.81], restitution=0.9)
+
+
+def rebound(kn, r_eff, m_eff, gamman, overlap_peak, steps=20000):
+    """(e, largest overlap) of a head-on collision under gran/hertz/history's normal force, integrated
+    directly (velocity Verlet, the damping at the half step's velocity): an independent check of the
+    dimensionless solve. The impact speed is the one whose undamped collision would reach overlap_peak /
+    x_m."""
+    _, x_m = bench_inputs.restitution_zeta(0.9)
+    d0 = overlap_peak / x_m
+    v0 = math.sqrt(0.8 * kn * math.sqrt(r_eff) * d0 ** 2.5 / m_eff)
+    dt = 3.3 * d0 / v0 / steps
+    d, v, top = 0.0, v0, 0.0
+
+    def acc(d, v):
+        a = math.sqrt(r_eff * max(d, 0.0))
+        return -(kn * a * d + m_eff * gamman * a * v) / m_eff
+
+    while True:
+        vh = v + 0.5 * dt * acc(d, v)
+        d += dt * vh
+        if d <= 0.0:
+            return -vh / v0, top
+        top = max(top, d)
+        v = vh + 0.5 * dt * acc(d, vh)
+
+
+def gran_args(line):
+    """The six numbers of `pair_style gran/hertz/history ...` or the wall fix's line."""
+    words = line.split()
+    k = words.index("gran/hertz/history") + 1 if "gran/hertz/history" in words else words.index("hertz/history") + 1
+    return [float(w) for w in words[k:k + 5]] + [int(words[k + 5])], words[k + 6:]
+
+
+class GranHertzHistoryInput(unittest.TestCase):
+    def setUp(self):
+        self.data, self.script, self.constants = bench_inputs.lammps_gran_hertz_history(bed_case(), 2000, 100)
+        self.lines = self.script.splitlines()
+
+    def line(self, start):
+        found = [line for line in self.lines if line.startswith(start)]
+        self.assertEqual(len(found), 1, start)
+        return found[0]
+
+    def test_the_model_name_is_the_contract(self):
+        self.assertEqual(bench_inputs.GRAN_HERTZ_HISTORY, "lammps_gran_hertz_history")
+        self.assertEqual(measure.GRAN_HERTZ_HISTORY, "lammps_gran_hertz_history")
+        self.assertEqual(measure.resolve_model(measure.Config("s", "lammps", "lammps_gran_hertz_history", False, 1)),
+                         "lammps_mindlin")
+
+    def test_script_uses_the_specialised_styles(self):
+        self.assertNotIn("pair_style granular", self.script)
+        self.assertNotIn("wall/gran granular", self.script)
+        for needed in ("units si", "atom_style sphere", "boundary p p f", "newton off", "comm_modify vel yes",
+                       "processors * 1 1", f"read_data {bench_inputs.DATA_FILE}", "neighbor 0.0001 bin",
+                       "neigh_modify delay 0 every 1 check yes", "pair_coeff * *", "timestep 1e-06",
+                       "fix grav all gravity 9.81 vector 0.0 0.0 -1.0", "fix integr all nve/sphere",
+                       "thermo_style custom step atoms c_ke c_erot v_npair v_nwall", "thermo 100", "run 2000"):
+            self.assertIn(needed, self.lines)
+        self.assertTrue(self.line("write_dump all custom final.dump id x y z").endswith("format float %.16e"))
+        self.assertLess(self.lines.index("pair_coeff * *"), self.lines.index("run 2000"))
+        # one atom type, the data file as the pair granular input writes it
+        self.assertIn("1 atom types", self.data.splitlines())
+        self.assertIn("Atoms # sphere", self.data.splitlines())
+
+    def test_elastic_constants_are_the_hertz_law(self):
+        args, rest = gran_args(self.line("pair_style gran/hertz/history "))
+        kn, kt, gamman, gammat, xmu, dampflag = args
+        self.assertEqual(rest, [])
+        self.assertEqual(kn, 4.0 / 3.0 * E_STAR)   # F = Kn delta sqrt(R* delta) = 4/3 E* sqrt(R*) delta^1.5
+        self.assertEqual(kt, 8.0 * G_STAR)         # k_t = Kt sqrt(R* delta) = 8 G* a
+        self.assertEqual((xmu, dampflag), (0.3, 1))
+        self.assertAlmostEqual(gammat / gamman, math.sqrt(8.0 * G_STAR / (2.0 * E_STAR)), places=14)
+        wall, rest = gran_args(self.line("fix w0 all wall/gran hertz/history "))
+        self.assertEqual(rest, ["zplane", "0.0", "NULL"])
+        self.assertEqual(wall[:2], [kn, kt])        # the wall is of the bed's material: the same E*, G*
+        self.assertEqual(wall[4:], [0.3, 1])
+
+    def test_damping_gives_e_at_the_typical_overlap(self):
+        pair, wall = self.constants
+        self.assertAlmostEqual(pair.overlap, 1.25e-6, delta=1e-15)   # median of 1.0 and 1.5 um
+        self.assertAlmostEqual(wall.overlap, 0.5e-6, delta=1e-15)
+        self.assertEqual((pair.r_eff, pair.m_eff, wall.r_eff, wall.m_eff), (R / 2, MASS / 2, R, MASS))
+        args, _ = gran_args(self.line("pair_style gran/hertz/history "))
+        wargs, _ = gran_args(self.line("fix w0 all wall/gran hertz/history "))
+        self.assertEqual((args[2], wargs[2]), (pair.gamman, wall.gamman))
+        for c in (pair, wall):
+            e, top = rebound(c.kn, c.r_eff, c.m_eff, c.gamman, c.overlap)
+            self.assertAlmostEqual(e, 0.9, delta=2e-4)
+            self.assertAlmostEqual(top / c.overlap, 1.0, delta=2e-4)
+        # the local match (the same viscous coefficient as LIGGGHTS' at delta_typ) would be lower: the
+        # delta^(1/2) damping is weaker than LIGGGHTS' delta^(1/4) over most of a collision
+        a = math.sqrt(pair.r_eff * pair.overlap)
+        lnb = math.log(0.9)
+        beta = lnb / math.sqrt(lnb * lnb + math.pi * math.pi)
+        local = -2.0 * math.sqrt(5.0 / 6.0) * beta * math.sqrt(2.0 * E_STAR * a * pair.m_eff) / (pair.m_eff * a)
+        self.assertGreater(pair.gamman, local)
+        self.assertLess(pair.gamman, 1.5 * local)
+
+    def test_dimensionless_solution(self):
+        zeta, x_m = bench_inputs.restitution_zeta(0.9)
+        self.assertAlmostEqual(zeta, 0.0943, delta=2e-4)
+        self.assertAlmostEqual(x_m, 0.9595, delta=2e-4)
+        self.assertGreater(bench_inputs.restitution_zeta(0.5)[0], zeta)
+        with self.assertRaises(HarnessError):
+            bench_inputs.restitution_zeta(1.0)
+
+    def test_limit_damping_goes_to_the_pair_and_the_wall(self):
+        _, script, _ = bench_inputs.lammps_gran_hertz_history(bed_case(limit_force=True), 100, 10)
+        lines = script.splitlines()
+        pair = [line for line in lines if line.startswith("pair_style gran/hertz/history ")][0]
+        wall = [line for line in lines if line.startswith("fix w0 all wall/gran hertz/history ")][0]
+        self.assertEqual(gran_args(pair)[1], ["limit_damping"])
+        self.assertEqual(gran_args(wall)[1], ["limit_damping", "zplane", "0.0", "NULL"])
+        self.assertNotIn("limit_damping", self.script)
+
+    def test_the_mapping_is_documented_in_the_input(self):
+        comments = [line for line in self.lines if line.startswith("#")]
+        self.assertTrue(any("approximately" in line for line in comments))
+        self.assertTrue(any(line.startswith("# pairs: Kn ") and "median of 2 contacts" in line for line in comments))
+        self.assertTrue(any(line.startswith("# wall 0: Kn ") for line in comments))
+
+    def test_refused_beds(self):
+        with self.assertRaises(HarnessError):
+            bench_inputs.lammps_gran_hertz_history(bed_case(second_material=True), 100, 10)
+
+    def test_a_bed_without_contacts_takes_an_impact(self):
+        case = bed_case()
+        for p in case.particles:
+            p.position[2] += 0.01   # lifted off the wall and apart
+        case.particles[1].position[0] += 0.5e-3
+        case.particles[3].position[0] -= 0.5e-3
+        for p in case.particles:
+            p.velocity[2] = -0.5
+        pair, (wall,) = bench_inputs.gran_hertz_history_constants(case)
+        self.assertIn("no contact at the start", pair.overlap_from)
+        self.assertEqual(pair.overlap, bench_inputs.impact_overlap(pair.kn, R / 2, MASS / 2, 0.5))
+        self.assertEqual(wall.overlap, bench_inputs.impact_overlap(wall.kn, R, MASS, 0.5))
 
 
 class PhysicsCheck(unittest.TestCase):
