@@ -27,7 +27,8 @@ import numpy as np
 import yaml
 
 from . import beds
-from .measure import Measured, RunFailure, read_positions
+from .measure import GRAN_HERTZ_HISTORY, GRAN_MAPPING_FILE, REFERENCE_MODEL, Measured, RunFailure, read_positions
+from reference.bench_inputs import GRAN_HERTZ_HISTORY_NOTE
 from .scenes import DEFAULT_SCENES, SCENES
 
 COLUMNS = ["scene", "code", "model", "ledger", "threads", "particles", "steps", "wall_seconds",
@@ -253,8 +254,10 @@ def ratio_tables(rows: List[dict], scene_order: List[str]) -> List[str]:
            "Wall = loop seconds of the run (bench.csv wall_seconds); a ratio below 1 means the first run is faster.",
            "",
            "| scene | threads | native proposed (ledger off) / LIGGGHTS | native liggghts_history / LIGGGHTS | "
-           "LAMMPS / LIGGGHTS | proposed ledger on / off | proposed / native liggghts_history (ledger off) |",
-           "|---|---|---|---|---|---|---|"]
+           "LAMMPS / LIGGGHTS | proposed ledger on / off | proposed / native liggghts_history (ledger off) | "
+           "native proposed (ledger off, 1 thread) / LAMMPS gran/hertz/history | "
+           "LAMMPS gran/hertz/history / pair granular |",
+           "|---|---|---|---|---|---|---|---|---|"]
     for s in scenes:
         for t in threads:
             lig = _find(rows, scene=s, code="liggghts", model="liggghts_history", threads=t)
@@ -262,14 +265,17 @@ def ratio_tables(rows: List[dict], scene_order: List[str]) -> List[str]:
             prop_off = _find(rows, scene=s, code="native", model="proposed", ledger="off", threads=t)
             prop_on = _find(rows, scene=s, code="native", model="proposed", ledger="on", threads=t)
             hist = _find(rows, scene=s, code="native", model="liggghts_history", ledger="off", threads=t)
-            lmp = _find(rows, scene=s, code="lammps", threads=t)
-            if not any((lig, prop_off, prop_on, hist, lmp)):
+            lmp = _find(rows, scene=s, code="lammps", model=REFERENCE_MODEL["lammps"], threads=t)
+            gran = _find(rows, scene=s, code="lammps", model=GRAN_HERTZ_HISTORY, threads=t)
+            prop1 = _find(rows, scene=s, code="native", model="proposed", ledger="off", threads=1)
+            if not any((lig, prop_off, prop_on, hist, lmp, gran)):
                 continue
             vs_lig = _ratio(prop_off, lig if lig is not None else None)
             if t != 1 and lig1 is not None and prop_off is not None:
                 vs_lig += f" (vs 1 rank: {_ratio(prop_off, lig1)})" if vs_lig else f"vs 1 rank: {_ratio(prop_off, lig1)}"
             out.append(f"| {s} | {t} | {vs_lig} | {_ratio(hist, lig)} | {_ratio(lmp, lig)} | "
-                       f"{_ratio(prop_on, prop_off)} | {_ratio(prop_off, hist)} |")
+                       f"{_ratio(prop_on, prop_off)} | {_ratio(prop_off, hist)} | {_ratio(prop1, gran)} | "
+                       f"{_ratio(gran, lmp)} |")
     plugin = [(s, t) for s in scenes for t in threads
               if _find(rows, scene=s, code="liggghts", model="proposed", threads=t) is not None]
     if plugin:
@@ -316,6 +322,31 @@ def ratio_tables(rows: List[dict], scene_order: List[str]) -> List[str]:
     return out
 
 
+def gran_notes(out: Path, rows: List[dict]) -> List[str]:
+    """What bench.md says of the gran/hertz/history rows: that their mapping is approximate and how, and
+    the constants of each scene (the mapping.json of a kept run), or nothing when there is no such row."""
+    gran = [r for r in rows if r["code"] == "lammps" and r["model"] == GRAN_HERTZ_HISTORY]
+    if not gran:
+        return []
+    lines = [GRAN_HERTZ_HISTORY_NOTE, ""]
+    for scene in sorted({r["scene"] for r in gran}, key=lambda s: [r["scene"] for r in rows].index(s)):
+        for r in sorted((r for r in gran if r["scene"] == scene), key=lambda r: int(r["threads"])):
+            f = Path(out) / RUNS_DIR / scene / label_of(r) / GRAN_MAPPING_FILE
+            try:
+                constants = json.loads(f.read_text())
+            except (OSError, ValueError):
+                continue
+            parts = []
+            for c in constants:
+                parts.append(f"{c['where']}: Kn {c['kn']:.6g} Pa, Kt {c['kt']:.6g} Pa, gamma_n {c['gamman']:.6g}, "
+                             f"gamma_t {c['gammat']:.6g} 1/(s m), xmu {c['xmu']:g}, dampflag {c['dampflag']}"
+                             + (", limit_damping" if c.get("limit_damping") else "")
+                             + f" (delta_typ {c['overlap']:.4g} m: {c['overlap_from']})")
+            lines.append(f"- {scene} gran/hertz/history constants: " + "; ".join(parts) + ".")
+            break
+    return lines
+
+
 def read_failures(out: Path) -> List[dict]:
     p = Path(out) / FAILURES_FILE
     if not p.exists():
@@ -347,6 +378,9 @@ def markdown(out: Path, rows: List[dict], failures: List[dict], scene_order: Lis
               f"{DISPLACEMENT_TOLERANCE:g} R from where LIGGGHTS puts it (harness/bench/tables.py).", ""]
     lines += run_table(out, rows) if rows else ["(no run completed)"]
     lines += [""] + ratio_tables(rows, scene_order) + [""]
+    notes = gran_notes(out, rows)
+    if notes:
+        lines += ["## Notes", ""] + notes + [""]
     if failures:
         lines += ["## Failed runs", ""]
         for f in failures:
@@ -367,4 +401,7 @@ def report_section(out: Path) -> Optional[str]:
     lines = [f"`harness bench` ({Path(out) / CSV_FILE}); the full tables with the notes: {Path(out) / MD_FILE}.", ""]
     ratios = ["**Ratios.**" if line == "### Ratios" else line for line in ratio_tables(rows, DEFAULT_SCENES)]
     lines += run_table(out, rows) + [""] + ratios  # the report's markdown blocks are tables and paragraphs
+    notes = gran_notes(out, rows)
+    if notes:
+        lines += [""] + [line for line in notes if line]
     return "\n".join(lines) + "\n"

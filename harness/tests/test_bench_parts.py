@@ -392,6 +392,44 @@ class GranHertzHistoryInput(unittest.TestCase):
         self.assertEqual(wall.overlap, bench_inputs.impact_overlap(wall.kn, R, MASS, 0.5))
 
 
+class GranHertzHistoryTables(unittest.TestCase):
+    SCENE = "settled_bed_10k"
+
+    def row(self, code, model, threads, wall, ledger=False):
+        m = measure.Measured(measure.Config(self.SCENE, code, model, ledger, threads), 10000, 2000, wall, 24600.0,
+                             4.85, 2.3e-8, 20.0)
+        return tables.row_of(m)
+
+    def test_ratios_and_notes(self):
+        rows = [self.row("native", "proposed", 1, 1.0), self.row("liggghts", "liggghts_history", 1, 1.2),
+                self.row("lammps", "lammps_mindlin", 1, 2.0), self.row("lammps", "lammps_gran_hertz_history", 1, 1.6),
+                self.row("lammps", "lammps_mindlin", 2, 1.1), self.row("lammps", "lammps_gran_hertz_history", 2, 0.9)]
+        rows = tables.sort_rows(rows, scenes.DEFAULT_SCENES)
+        ratios = tables.ratio_tables(rows, scenes.DEFAULT_SCENES)
+        head = [line for line in ratios if line.startswith("| scene | threads |")][0]
+        self.assertIn("native proposed (ledger off, 1 thread) / LAMMPS gran/hertz/history", head)
+        one = [line for line in ratios if line.startswith(f"| {self.SCENE} | 1 |")][0].split(" | ")
+        two = [line for line in ratios if line.startswith(f"| {self.SCENE} | 2 |")][0].split(" | ")
+        self.assertEqual(one[4], tables._g(2.0 / 1.2, 3))     # LAMMPS / LIGGGHTS: pair granular, not gran/hertz
+        self.assertEqual(one[7], tables._g(1.0 / 1.6, 3))
+        self.assertEqual(one[8].rstrip(" |"), tables._g(1.6 / 2.0, 3))
+        self.assertEqual(two[7], tables._g(1.0 / 0.9, 3))     # one native thread against 2 ranks
+        self.assertEqual(two[8].rstrip(" |"), tables._g(0.9 / 1.1, 3))
+        with tempfile.TemporaryDirectory() as tmp:
+            self.assertEqual(tables.gran_notes(Path(tmp), [r for r in rows if r["model"] != "lammps_gran_hertz_history"]),
+                             [])
+            d = Path(tmp) / tables.RUNS_DIR / self.SCENE / "lammps-lammps_gran_hertz_history-ledger_off-t1"
+            d.mkdir(parents=True)
+            _, _, constants = bench_inputs.lammps_gran_hertz_history(bed_case(), 100, 10)
+            measure_json = [dataclasses.asdict(c) for c in constants]
+            (d / measure.GRAN_MAPPING_FILE).write_text(json.dumps(measure_json))
+            md = tables.markdown(Path(tmp), rows, [], scenes.DEFAULT_SCENES, ["header"])
+        self.assertIn("## Notes", md)
+        self.assertIn(bench_inputs.GRAN_HERTZ_HISTORY_NOTE, md)
+        self.assertIn(f"- {self.SCENE} gran/hertz/history constants: pairs: Kn 3.55556e+07 Pa", md)
+        self.assertIn("wall 0: Kn", md)
+
+
 class PhysicsCheck(unittest.TestCase):
     REF = {"contacts_mean": 24600.0, "coordination_final": 4.84, "ke_final": 2.3e-8, "steps": 2000}
 
