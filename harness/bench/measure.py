@@ -5,10 +5,10 @@ native    `demv run CASE --out DIR --set contact.tangential=M --set output.energ
           the numbers from summary.json "performance" (loop time, contacts, coordination, energy),
           the final positions from DIR/final.csv (id,x,y,z).
 liggghts  LIGGGHTS 3.8.0 `tangential history`, or `tangential proposed` (the plugin of model/liggghts,
-          preloaded; `energy_ledger` off or on), lammps: LAMMPS `pair granular` Hertz-Mindlin and
-          `pair_style gran/hertz/history` (model lammps_gran_hertz_history: constants chosen to be
-          close to the case's physics, not exact; its run folder keeps them as mapping.json) (the inputs
-          of reference/bench_inputs.py), `mpirun -np N` for N > 1 ranks. The loop time is the code's
+          preloaded; `energy_ledger` off or on), lammps: LAMMPS `pair granular` Hertz-Mindlin, and
+          `pair_style gran/hertz/history` (model lammps_gran_hertz_history: constants close to the case's
+          physics, not exact; its run folder keeps them as mapping.json); the inputs of
+          reference/bench_inputs.py, `mpirun -np N` for N > 1 ranks. The loop time is the code's
           own "Loop time of X on N procs for S steps" (no start-up, no reading of the data file); the
           contacts are sampled by the thermo output every K steps (the mean over the samples of steps
           1..S), the final kinetic energy is the thermo value at step S, the final positions
