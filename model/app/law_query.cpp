@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "../engine/model_registry.h"
+#include "../kernel/materials.h"
 #include "../kernel/tangential_stiffness.h"
 #include "json_writer.h"
 
@@ -61,6 +63,43 @@ PairParameters parameters_of(const YAML::Node& pair) {
 
 }  // namespace
 
+namespace {
+
+/// {"effective": [[R_i, m_i, R_j, m_j] | [R_i, m_i], ...]}: R* and m* of each contact (materials.h; a
+/// wall contact, two numbers: R_i, m_i).
+void answer_effective(const YAML::Node& items, JsonWriter& j) {
+  if (!items.IsSequence()) throw std::runtime_error("demv law: 'effective' needs a list of [R_i, m_i, R_j, m_j]");
+  j.begin_array();
+  for (const YAML::Node& item : items) {
+    if (!item.IsSequence() || (item.size() != 4 && item.size() != 2))
+      throw std::runtime_error("demv law: each 'effective' item is [R_i, m_i, R_j, m_j], or [R_i, m_i] for a wall");
+    const double ri = item[0].as<double>(), mi = item[1].as<double>();
+    const bool wall = item.size() == 2;
+    j.begin_object();
+    j.key("r_eff");
+    j.number(wall ? ri : effective_radius(ri, item[2].as<double>()));
+    j.key("m_eff");
+    j.number(wall ? mi : effective_mass(mi, item[3].as<double>()));
+    j.end_object();
+  }
+  j.end_array();
+}
+
+/// {"friction_limit": {"model": NAME, "mu": MU, "fn": [...]}}: F_lim of the model at each F_n.
+void answer_friction_limit(const YAML::Node& q, JsonWriter& j) {
+  if (!q.IsMap() || !q["model"] || !q["fn"] || !q["fn"].IsSequence())
+    throw std::runtime_error("demv law: 'friction_limit' needs {model, mu, fn: [...]}");
+  const std::string name = q["model"].as<std::string>();
+  const auto kind = tangential_kind(name);
+  if (!kind) throw std::runtime_error("demv law: unknown tangential model '" + name + "'");
+  const double mu = number_field(q, "mu");
+  j.begin_array();
+  for (const YAML::Node& fn : q["fn"]) j.number(model_info(*kind).friction_limit_of(mu, fn.as<double>()));
+  j.end_array();
+}
+
+}  // namespace
+
 std::string answer_law_query(const std::string& query_json) {
   YAML::Node q;
   try {
@@ -68,16 +107,29 @@ std::string answer_law_query(const std::string& query_json) {
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(std::string("demv law: the query is not valid JSON: ") + e.what());
   }
+  JsonWriter j;
+  if (!q["pair"] && (q["effective"] || q["friction_limit"])) {
+    j.begin_object();
+    if (q["effective"]) {
+      j.key("effective");
+      answer_effective(q["effective"], j);
+    }
+    if (q["friction_limit"]) {
+      j.key("friction_limit");
+      answer_friction_limit(q["friction_limit"], j);
+    }
+    j.end_object();
+    return j.str() + "\n";
+  }
   const PairParameters p = parameters_of(q["pair"]);
   const YAML::Node queries = q["queries"];
   if (!queries || !queries.IsSequence()) throw std::runtime_error("demv law: the query needs a 'queries' list");
-  JsonWriter j;
   j.begin_array();
   for (const YAML::Node& item : queries) {
     if (!item.IsSequence() || item.size() != 4)
       throw std::runtime_error("demv law: each query is [overlap, r_eff, m_eff, vn]");
     const NormalResult<double> r = p.normal.evaluate(item[0].as<double>(), item[1].as<double>(), item[2].as<double>(),
-                                             item[3].as<double>());
+                                                     item[3].as<double>());
     // every tangential model with a stiffness has the Mindlin type (tangential_stiffness.h)
     const TangentialStiffness<double> t = mindlin_stiffness(p.normal, r, p.tangential);
     j.begin_object();

@@ -2,16 +2,18 @@
 // output files by the kernel itself (engine/replayer.h).
 //
 // The steps file (written by reference/run_reference.py from the code's dumps):
-//   demv-steps 1
+//   demv-steps 2
 //   code liggghts|lammps
 //   particles N
 //   walls W
+//   history H                                  (history values per contact; version 1 has no such
+//                                                 line and H = 3)
 //   step K                                     (K = 0, 1, ..., every step in order)
 //   a x y z vx vy vz wx wy wz fx fy fz tx ty tz  (N lines, the case's particle order)
-//   w fx fy fz hx hy hz                          (W * N lines, wall-major: the wall's force on
-//                                                 the atom and, LIGGGHTS, the wall's shear history)
-//   c I J sx sy sz                               (each listed pair, 0-based indices; LIGGGHTS shear
-//                                                 history of (I, J), 0 for LAMMPS)
+//   w fx fy fz h1 .. hH                          (W * N lines, wall-major: the wall's force on
+//                                                 the atom and, LIGGGHTS, the wall contact's history)
+//   c I J h1 .. hH                               (each listed pair, 0-based indices; LIGGGHTS: the
+//                                                 history of (I, J) in the model's layout, 0 for LAMMPS)
 //   end
 // Numbers are read exactly (17 significant digits round-trip).
 #pragma once

@@ -147,6 +147,8 @@ std::string resolved_case_json(const Case& c) {
     }
     j.end_object();
   }
+  j.key("skin");  // the neighbour list's Verlet skin: neighbor.skin, or its default (case.h)
+  j.number(s.skin);
   j.key("friction");
   j.number(s.mu);
   j.key("gravity");

@@ -80,11 +80,13 @@ struct StepsHeader {
   ReferenceCode code;
   std::size_t particles = 0;
   std::size_t walls = 0;
+  std::size_t history = 3;  // history values per pair and wall line (version 1: 3)
 };
 
 inline StepsHeader read_header(StepsReader& r, const Case& c, ReferenceCode code) {
   r.expect("demv-steps", 1);
-  if (r.token(1) != "1") r.fail("unknown steps-file version '" + std::string(r.token(1)) + "' (valid: 1)");
+  const std::string_view version = r.token(1);
+  if (version != "1" && version != "2") r.fail("unknown steps-file version '" + std::string(version) + "' (valid: 1, 2)");
   r.expect("code", 1);
   const std::string_view name = r.token(1);
   const std::string_view want = code == ReferenceCode::liggghts ? "liggghts" : "lammps";
@@ -97,6 +99,13 @@ inline StepsHeader read_header(StepsReader& r, const Case& c, ReferenceCode code
   r.expect("walls", 1);
   h.walls = static_cast<std::size_t>(r.integer(1));
   if (h.walls != c.walls.size()) r.fail(std::to_string(h.walls) + " walls, the case has " + std::to_string(c.walls.size()));
+  if (version == "2") {
+    r.expect("history", 1);
+    const long n = r.integer(1);
+    if (n < 0 || n > static_cast<long>(kMaxCodeHistory))
+      r.fail("history " + std::to_string(n) + ": valid 0 to " + std::to_string(kMaxCodeHistory) + " values per contact");
+    h.history = static_cast<std::size_t>(n);
+  }
   return h;
 }
 
@@ -120,18 +129,23 @@ class StepStream {
     }
     s.walls.resize(h_.walls * h_.particles);
     for (auto& w : s.walls) {
-      r_.expect("w", 6);
-      w = {r_.vec(1), r_.vec(4)};
+      r_.expect("w", 3 + h_.history);
+      w.force = r_.vec(1);
+      w.history = {};
+      for (std::size_t k = 0; k < h_.history; ++k) w.history[k] = r_.number(4 + k);
     }
     s.pairs.clear();
     while (true) {
       if (!r_.next()) r_.fail("the file ends before 'end'");
       if (r_.size() == 0 || r_.token(0) != "c") break;
-      if (r_.size() != 6) r_.fail("expected 'c I J sx sy sz'");
+      if (r_.size() != 3 + h_.history) r_.fail("expected 'c I J' and " + std::to_string(h_.history) + " history values");
       const long a = r_.integer(1), b = r_.integer(2);
       if (a < 0 || b < 0 || a >= static_cast<long>(h_.particles) || b >= static_cast<long>(h_.particles) || a == b)
         r_.fail("pair indices must be two different particles in [0, " + std::to_string(h_.particles) + ")");
-      s.pairs.push_back({static_cast<std::size_t>(a), static_cast<std::size_t>(b), r_.vec(3)});
+      ReplayStep::Pair& pair = s.pairs.emplace_back();
+      pair.a = static_cast<std::size_t>(a);
+      pair.b = static_cast<std::size_t>(b);
+      for (std::size_t k = 0; k < h_.history; ++k) pair.history[k] = r_.number(3 + k);
     }
     pending_ = true;
     return true;

@@ -26,6 +26,7 @@ constexpr bool describes_itself() {
   static_assert(requires { std::string_view(T::history); }, "a tangential model needs `history` (what it holds)");
   static_assert(requires { ArmConvention(T::arms); }, "a tangential model needs `arms` (contact_frame.h)");
   static_assert(requires { std::string_view(T::friction_limit); }, "a tangential model needs `friction_limit`");
+  static_assert(requires { T::friction_limit_of(1.0, 1.0); }, "a tangential model needs `friction_limit_of(mu, F_n)`");
   static_assert(requires { std::string_view(T::coulomb_check); }, "a tangential model needs `coulomb_check`");
   static_assert(requires { T::coulomb_checks.size(); }, "a tangential model needs `coulomb_checks` (empty: one check)");
   static_assert(requires { T::offered_by.size(); }, "a tangential model needs `offered_by` (empty: native only)");
@@ -44,6 +45,7 @@ struct TangentialModelInfo {
   std::string_view history;  // what the history holds
   std::span<const HistoryEntry> history_layout;
   std::string_view friction_limit;  // F_lim as a formula
+  double (*friction_limit_of)(double mu, double fn);  // F_lim as the model computes it
   std::string_view coulomb_check;   // which force the limit is checked on
   std::span<const std::string_view> coulomb_checks;  // the values contact.coulomb_check takes (empty: fixed)
   ArmConvention arms;
@@ -77,6 +79,7 @@ inline constexpr std::array<TangentialModelInfo, kTangentialModelCount> kTangent
                                T::history,
                                std::span<const HistoryEntry>(T::history_layout),
                                T::friction_limit,
+                               [](double mu, double fn) { return T::template friction_limit_of<double>(mu, fn); },
                                T::coulomb_check,
                                std::span<const std::string_view>(T::coulomb_checks),
                                T::arms,

@@ -47,18 +47,23 @@ namespace demv {
 
 enum class ReferenceCode { liggghts, lammps };
 
+/// The most history values a steps file carries per contact.
+inline constexpr std::size_t kMaxCodeHistory = 8;
+/// A contact's history as the code dumped it (its first `history` values of the steps file).
+using CodeHistory = std::array<double, kMaxCodeHistory>;
+
 /// One step of a reference code's run, in the case's particle order.
 struct ReplayStep {
   struct Atom {
     Vec3 x, v, w, f, t;  // v, w full step; f, t the force and torque of the step (gravity included)
   };
   struct WallAtom {
-    Vec3 force = Vec3::Zero();    // the wall's force on the atom
-    Vec3 history = Vec3::Zero();  // LIGGGHTS: the wall contact's shear displacement
+    Vec3 force = Vec3::Zero();  // the wall's force on the atom
+    CodeHistory history{};      // LIGGGHTS: the wall contact's history
   };
   struct Pair {
-    std::size_t a = 0, b = 0;      // particle indices as the code listed them
-    Vec3 shear = Vec3::Zero();     // LIGGGHTS: shear displacement of (a, b)
+    std::size_t a = 0, b = 0;  // particle indices as the code listed them
+    CodeHistory history{};     // LIGGGHTS: the history of (a, b)
   };
   std::vector<Atom> atoms;
   std::vector<WallAtom> walls;  // wall-major: walls[w * particles + p]
@@ -89,6 +94,18 @@ class Replayer {
   static constexpr std::size_t kRadiusAt = history_offset_of(T::history_layout, HistoryKind::contact_radius);
   static_assert(T::history_size == 0 || kElasticAt + 3 <= T::history_size,
                 "the replay needs the history to hold an elastic force or a shear displacement (model_info.h)");
+  static_assert(T::history_size <= kMaxCodeHistory, "a steps file carries at most kMaxCodeHistory history values");
+
+  /// The history of (b, a) from that of (a, b): its vectors change sign, its scalars do not.
+  static CodeHistory swapped(CodeHistory h) {
+    std::size_t at = 0;
+    for (const HistoryEntry& e : T::history_layout) {
+      if (e.size == 3)
+        for (std::size_t k = at; k < at + 3; ++k) h[k] = -h[k];
+      at += e.size;
+    }
+    return h;
+  }
 
  public:
   Replayer(Scene& scene, const T& model, ReferenceCode code)
@@ -134,7 +151,7 @@ class Replayer {
     ContactFrame<double> frame;
     ContactArms<double> arms;
     Vec3 force = Vec3::Zero();  // the code's contact force on i
-    Vec3 code_history = Vec3::Zero();
+    CodeHistory code_history{};
   };
 
   ContactFrame<double> frame_of(std::size_t i, long j) const {
@@ -153,7 +170,7 @@ class Replayer {
   void gather_contacts(const ReplayStep& d) {
     const std::size_t np = s_.particles.size();
     contacts_.clear();
-    std::map<std::pair<std::size_t, std::size_t>, Vec3> pairs;
+    std::map<std::pair<std::size_t, std::size_t>, CodeHistory> pairs;
     const auto first = [&](std::size_t a, std::size_t b) {
       const int ia = s_.particles[a].id, ib = s_.particles[b].id;
       return ia != ib ? ia < ib : a < b;
@@ -163,7 +180,7 @@ class Replayer {
       const auto key = ab ? std::make_pair(q.a, q.b) : std::make_pair(q.b, q.a);
       if (pairs.count(key)) continue;
       if (frame_of(key.first, static_cast<long>(key.second)).overlap <= 0.0) continue;
-      pairs[key] = ab ? q.shear : Vec3(-q.shear);
+      pairs[key] = ab ? q.history : swapped(q.history);
     }
     for (const auto& [key, shear] : pairs) {
       Contact c;
@@ -311,12 +328,13 @@ class Replayer {
     // history layout (model_info.h)
     V3<double> fe{};
     if constexpr (T::history_size > 0) {
-      const V3<double> code_h = v3(c.code_history);
       if (code_ == ReferenceCode::liggghts) {
         // LIGGGHTS' history is the model's own: `tangential history` keeps liggghts_history's layout,
         // the plugin (model/liggghts) the kernel's
+        const V3<double> code_h(c.code_history[kElasticAt], c.code_history[kElasticAt + 1],
+                                c.code_history[kElasticAt + 2]);
         fe = kForceLayout ? code_h : V3<double>(-ts.kt * code_h);
-        history.set_vec(kElasticAt, code_h);
+        for (std::size_t k = 0; k < T::history_size; ++k) history.set(k, c.code_history[k]);
       } else {
         // LAMMPS dumps no history: F_e = F_t + gamma_t v_t, in stick and in slip alike (the slip reset
         // makes the elastic part of the total at the limit the history)

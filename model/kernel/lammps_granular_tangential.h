@@ -56,6 +56,12 @@ struct LammpsTangential {
   /// LIGGGHTS' k_t is these k_t only with hertz (mindlin*) or hooke (linear_history's kt_over_kn k_n)
   static constexpr std::array<std::string_view, 1> plugin_normal_laws = {ConstantStiffness ? "hooke" : "hertz"};
 
+  /// F_lim = mu |F_n| (the total normal force)
+  template <class L>
+  DEMV_INLINE static L friction_limit_of(const L& mu, const L& fn) {
+    return mu * lane_fabs(fn);
+  }
+
   template <class L>
   DEMV_INLINE static V3<L> elastic_force(const V3<L>& h, const L& kt) {
     if constexpr (ForceHistory) {
@@ -79,7 +85,7 @@ struct LammpsTangential {
   DEMV_INLINE TangentialOutput<L> evaluate(History<L, history_size>& hist, const TangentialInput<L>& in) const {
     TangentialOutput<L> out;
     const L kt = in.kt;
-    const L f_lim = in.mu * lane_fabs(in.fn);
+    const L f_lim = friction_limit_of(in.mu, in.fn);
     V3<L> h = hist.vec(0);
     if constexpr (Rescale) h = select(in.a < hist.get(3), V3<L>(h * L(in.a / hist.get(3))), h);
     if (in.update_history) {

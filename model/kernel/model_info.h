@@ -6,6 +6,7 @@
 //   history_layout (-> history_size), history   what its per-contact history holds
 //   arms                                    contact-arm convention (contact_frame.h)
 //   friction_limit, coulomb_check           F_lim as a formula; the force the limit is checked on
+//   friction_limit_of(mu, F_n)              F_lim as a function (a template over the lane type)
 //   coulomb_checks                          the values of contact.coulomb_check it takes (none: one check)
 //   offered_by                              which reference codes offer it, under which keyword,
 //                                           with which normal laws and required contact fields

@@ -34,6 +34,12 @@ struct IncrementalRescaleTangential : MindlinStiffness {
   static constexpr std::array<std::string_view, 3> fields = kTangentialFields;
   static constexpr bool closes_ledger = true;  // a rescale to the limit is booked as friction (MODEL.md §5.3)
 
+  /// F_lim = mu max(F_n, 0)
+  template <class L>
+  DEMV_INLINE static L friction_limit_of(const L& mu, const L& fn) {
+    return mu * std_max(fn, 0.0);
+  }
+
   template <class L>
   DEMV_INLINE TangentialOutput<L> evaluate(History<L, history_size>& h, const TangentialInput<L>& in) const {
     TangentialOutput<L> out;
@@ -41,7 +47,7 @@ struct IncrementalRescaleTangential : MindlinStiffness {
     out.f_start = in.update_history ? rotate_into_plane(stored, in.n) : stored;
     V3<L> fe = out.f_start;
     if (in.update_history) fe += -in.kt * in.dt * in.vt;
-    const L f_lim = in.mu * std_max(in.fn, 0.0);
+    const L f_lim = friction_limit_of(in.mu, in.fn);
     const Mask<L> slip = norm(fe) > f_lim;
     out.state = slip_state<L>(slip, norm(out.f_start) < f_lim);
     out.lambda = select(slip, L(0.0), L(1.0));

@@ -35,6 +35,12 @@ struct LiggghtsHistoryTangential : MindlinStiffness {
   static constexpr std::array<std::string_view, 3> fields = kTangentialFields;
   static constexpr bool closes_ledger = false;  // the projection shortens the spring (MODEL.md §5.5)
 
+  /// F_lim = mu |F_n| (the total normal force)
+  template <class L>
+  DEMV_INLINE static L friction_limit_of(const L& mu, const L& fn) {
+    return mu * lane_fabs(fn);
+  }
+
   template <class L>
   DEMV_INLINE TangentialOutput<L> evaluate(History<L, history_size>& h, const TangentialInput<L>& in) const {
     TangentialOutput<L> out;
@@ -47,7 +53,7 @@ struct LiggghtsHistoryTangential : MindlinStiffness {
     }
     const V3<L> fe = -in.kt * s;
     const L f_shear = in.kt * norm(s);
-    const L f_lim = in.mu * lane_fabs(in.fn);
+    const L f_lim = friction_limit_of(in.mu, in.fn);
     const Mask<L> slip = f_shear > f_lim;
     out.state = slip_state<L>(slip, norm(out.f_start) < f_lim);
     out.lambda = select(slip, L(0.0), L(1.0));

@@ -24,6 +24,12 @@ struct NoTangential : MindlinStiffness {
   static constexpr std::array<std::string_view, 0> fields = {};
   static constexpr bool closes_ledger = true;  // nothing tangential to book: the normal ledger closes (MODEL.md §5.5)
 
+  /// no tangential force: no limit
+  template <class L>
+  DEMV_INLINE static L friction_limit_of(const L&, const L&) {
+    return L(0.0);
+  }
+
   template <class L>
   DEMV_INLINE TangentialOutput<L> evaluate(History<L, 0>&, const TangentialInput<L>&) const {
     return {};

@@ -51,6 +51,7 @@ struct ProposedTangential : MindlinStiffness {
 
   CoulombCheck check = CoulombCheck::elastic;
 
+  /// F_lim = mu max(F_n, 0)
   template <class L>
   DEMV_INLINE static L friction_limit_of(const L& mu, const L& fn) {
     return mu * std_max(fn, 0.0);
