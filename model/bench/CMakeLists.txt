@@ -3,4 +3,4 @@
 # libbenchmark-dev). Not a test: run build/bin/bench_kernel by hand.
 add_executable(bench_kernel bench_kernel.cpp)
 target_link_libraries(bench_kernel PRIVATE demv_kernel benchmark::benchmark)
-target_compile_options(bench_kernel PRIVATE ${DEMV_WARNINGS})
+target_compile_options(bench_kernel PRIVATE ${DEMV_WARNINGS} ${DEMV_SIMD_FLAGS})

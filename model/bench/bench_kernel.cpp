@@ -15,12 +15,27 @@
 // the set, so the histories load and unload; the speeds span three decades (1 mm/s .. 1 m/s), so that
 // the slow contacts stick throughout and the fast ones reach the friction limit and slip.
 //
+// Two paths per model: `scalar`, one contact at a time (L = double: the replay's and the plugin's
+// path), and `lanes`, kLaneWidth contacts per register (L = Lanes, model/kernel/lanes.h: the
+// stepper's), the contacts' values in structure-of-arrays blocks; the same law, the same bits.
+//
+// The roofline line (`roofline/sqrt6_div4`): the time of the square roots and divisions of one
+// contact of `proposed` alone (hertz, liggghts damping, elastic Coulomb check, ledger off), on
+// independent lanes, so the throughput of the divider, not its latency, bounds it:
+//   sqrt: |d| (contact_frame.h), a = sqrt(R* delta) (normal_elastic.h), sqrt(S_n m*)
+//         (normal_damping.h), r_t = sqrt(k_t / S_n) (tangential_stiffness.h),
+//         sqrt(|F|^2 / |F_p|^2) (rotate_into_plane), |F| (scale_to_magnitude)       = 6
+//   div:  1 / |d|, k_t / S_n, |F|^2 / |F_p|^2, F_lim / |F|                           = 4
+// (slip_fraction's square root and division come on top in a register where a contact reaches
+// the limit in the step; the ledger adds 1/(2 k_t), 1/k_t, 1/k_t,prev and the three of F / k_t).
+//
 //   build/bin/bench_kernel [--benchmark_filter=proposed] [--benchmark_format=json]
 // Counters: time_per_contact, the CPU time per contact evaluation (Google Benchmark's rate counters
 // divide by CPU time); slip_fraction, the share of evaluations that were not stick (the models report
 // stick, slip inside the step or slip from the start).
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <random>
@@ -30,6 +45,7 @@
 
 #include "model/engine/tangential_models.h"
 #include "model/kernel/contact_frame.h"
+#include "model/kernel/lanes.h"
 #include "model/kernel/materials.h"
 #include "model/kernel/normal_force.h"
 #include "model/kernel/tangential_ledger.h"
@@ -48,6 +64,19 @@ constexpr long kFlipPasses = 32;
 
 struct ContactSample {
   Vec3 xi, xj, vi, vj, wi, wj;
+};
+
+/// The contact set as structure-of-arrays blocks (the lane path's loads are whole registers).
+struct ContactColumns {
+  std::array<std::vector<double>, 18> c;  // xi, xj, vi, vj, wi, wj: x, y, z each
+  explicit ContactColumns(const std::vector<ContactSample>& s) {
+    for (auto& v : c) v.resize(s.size());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const Vec3* q[6] = {&s[k].xi, &s[k].xj, &s[k].vi, &s[k].vj, &s[k].wi, &s[k].wj};
+      for (int m = 0; m < 6; ++m)
+        for (int d = 0; d < 3; ++d) c[static_cast<std::size_t>(3 * m + d)][k] = (*q[m])[d];
+    }
+  }
 };
 
 /// The contact set (seeded: the same every run).
@@ -153,12 +182,132 @@ void contact_evaluation(benchmark::State& state, T model) {
   state.counters["slip_fraction"] = evaluations > 0 ? static_cast<double>(slipping) / evaluations : 0.0;
 }
 
+
+/// The lane path: the same evaluation, kLaneWidth contacts per register, values loaded from and
+/// stored to structure-of-arrays columns (the history too).
+template <class T, bool kLedger>
+void contact_evaluation_lanes(benchmark::State& state, T model) {
+  using L = demv::Lanes;
+  using V = demv::V3<L>;
+  constexpr std::size_t W = demv::kLaneWidth;
+  constexpr std::size_t N = T::history_size;
+  static_assert(kContacts % W == 0);
+  const ContactColumns in(make_contacts());
+  const demv::PairParameters pp = bed_pair();
+  const double mass = demv::sphere_mass(kRadius, kDensity);
+  const L r_eff(demv::effective_radius(kRadius, kRadius));
+  const L m_eff(demv::effective_mass(mass, mass));
+  const L radius(kRadius);
+  std::array<std::vector<double>, N + 1> history;  // column k of the history (one spare for N = 0)
+  for (auto& h : history) h.assign(kContacts, 0.0);
+  std::array<std::vector<double>, 5> ledger;  // what the ledger keeps per contact: f_prev (3), kt_prev, power_prev
+  for (auto& l : ledger) l.assign(kContacts, 0.0);
+  std::array<std::vector<double>, 6> out;  // force and torque on i
+  for (auto& o : out) o.assign(kContacts, 0.0);
+  L pe_normal(0.0), pe_tangential(0.0), coupling(0.0), diss_friction(0.0), diss_viscous(0.0);
+  long pass = 0;
+  long slipping = 0;
+  const auto load = [](const std::vector<double>& col, std::size_t k) {
+    return L(col.data() + k, demv::stdx::element_aligned);
+  };
+  const auto load3 = [&](std::size_t m, std::size_t k) {
+    return V(load(in.c[3 * m], k), load(in.c[3 * m + 1], k), load(in.c[3 * m + 2], k));
+  };
+  for (auto _ : state) {
+    const L sign(((pass++ / kFlipPasses) & 1) ? -1.0 : 1.0);
+    for (std::size_t k = 0; k < kContacts; k += W) {
+      const demv::ContactFrame<L> frame = demv::sphere_sphere_frame(load3(0, k), load3(1, k), radius, radius);
+      const demv::ContactArms<L> arms = demv::contact_arms(frame, T::arms);
+      const demv::ContactVelocity<L> cv = demv::contact_velocity(frame, arms, V(sign * load3(2, k)),
+                                                                 V(sign * load3(3, k)), V(sign * load3(4, k)),
+                                                                 V(sign * load3(5, k)));
+      const demv::NormalResult<L> nr = pp.normal.evaluate(frame.overlap, r_eff, m_eff, cv.vn);
+      const demv::TangentialStiffness<L> ts = model.stiffness(pp.normal, nr, pp.tangential);
+      demv::History<L, N> h;
+      for (std::size_t m = 0; m < N; ++m) h.v[m] = load(history[m], k);
+      const demv::TangentialOutput<L> to =
+          model.evaluate(h, demv::tangential_input(frame.n, cv.vt, nr, ts, kDt, L(kMu), /*update_history=*/true));
+      for (std::size_t m = 0; m < N; ++m) h.v[m].copy_to(history[m].data() + k, demv::stdx::element_aligned);
+      slipping += static_cast<long>(demv::stdx::popcount(to.state != 0.0));
+      const V f = nr.f_total * frame.n + to.force;
+      const V t = arms.torque_i * demv::cross(frame.n, to.force);
+      const L* fs[3] = {&f.x, &f.y, &f.z};
+      const L* ts3[3] = {&t.x, &t.y, &t.z};
+      for (int d = 0; d < 3; ++d) {
+        (load(out[d], k) + *fs[d]).copy_to(out[d].data() + k, demv::stdx::element_aligned);
+        (load(out[3 + d], k) - *ts3[d]).copy_to(out[3 + d].data() + k, demv::stdx::element_aligned);
+      }
+      if constexpr (kLedger) {
+        const V f_prev(load(ledger[0], k), load(ledger[1], k), load(ledger[2], k));
+        const L kt_prev = load(ledger[3], k);
+        const L power_prev = load(ledger[4], k);
+        pe_normal += nr.potential();
+        pe_tangential += demv::spring_energy(to.f_elastic, ts.kt);
+        coupling += demv::coupling_increment(demv::squared_norm(f_prev), kt_prev, ts.kt);
+        diss_friction += demv::friction_increment(to.f_start, to.f_elastic, cv.vt, kDt, ts.kt);
+        const L power = -(nr.f_damping * cv.vn + demv::dot(to.f_viscous, cv.vt));
+        diss_viscous += 0.5 * kDt * (power_prev + power);
+        power.copy_to(ledger[4].data() + k, demv::stdx::element_aligned);
+        to.f_elastic.x.copy_to(ledger[0].data() + k, demv::stdx::element_aligned);
+        to.f_elastic.y.copy_to(ledger[1].data() + k, demv::stdx::element_aligned);
+        to.f_elastic.z.copy_to(ledger[2].data() + k, demv::stdx::element_aligned);
+        ts.kt.copy_to(ledger[3].data() + k, demv::stdx::element_aligned);
+      }
+    }
+    benchmark::DoNotOptimize(out[0].data());
+    benchmark::DoNotOptimize(out[3].data());
+    double sums[5] = {demv::stdx::reduce(pe_normal), demv::stdx::reduce(pe_tangential), demv::stdx::reduce(coupling),
+                      demv::stdx::reduce(diss_friction), demv::stdx::reduce(diss_viscous)};
+    benchmark::DoNotOptimize(sums);
+    benchmark::ClobberMemory();
+  }
+  const double evaluations = static_cast<double>(state.iterations()) * static_cast<double>(kContacts);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(kContacts));
+  state.counters["time_per_contact"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["slip_fraction"] = evaluations > 0 ? static_cast<double>(slipping) / evaluations : 0.0;
+  state.counters["lanes"] = static_cast<double>(W);
+}
+
+/// The roofline: kSqrtPerContact square roots and kDivPerContact divisions per contact (the
+/// count of proposed's path, file head), on independent lanes, nothing else but the loads and a sum.
+constexpr int kSqrtPerContact = 6;
+constexpr int kDivPerContact = 4;
+void roofline(benchmark::State& state) {
+  using L = demv::Lanes;
+  constexpr std::size_t W = demv::kLaneWidth;
+  std::vector<double> x(kContacts);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(1.0, 2.0);
+  for (double& v : x) v = u(rng);
+  std::vector<double> y(kContacts, 0.0);
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < kContacts; k += W) {
+      const L v(x.data() + k, demv::stdx::element_aligned);
+      L acc(0.0);
+      for (int m = 0; m < kSqrtPerContact; ++m) acc += demv::lane_sqrt(L(v + static_cast<double>(m)));
+      for (int m = 0; m < kDivPerContact; ++m) acc += static_cast<double>(m + 1) / v;
+      acc.copy_to(y.data() + k, demv::stdx::element_aligned);
+    }
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+  }
+  const double evaluations = static_cast<double>(state.iterations()) * static_cast<double>(kContacts);
+  state.counters["time_per_contact"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["lanes"] = static_cast<double>(W);
+}
+
 template <class T>
 void register_model(const std::string& name, T model = T{}) {
-  benchmark::RegisterBenchmark((name + "/ledger_off").c_str(),
+  benchmark::RegisterBenchmark((name + "/scalar/ledger_off").c_str(),
                                [model](benchmark::State& s) { contact_evaluation<T, false>(s, model); });
-  benchmark::RegisterBenchmark((name + "/ledger_on").c_str(),
+  benchmark::RegisterBenchmark((name + "/scalar/ledger_on").c_str(),
                                [model](benchmark::State& s) { contact_evaluation<T, true>(s, model); });
+  benchmark::RegisterBenchmark((name + "/lanes/ledger_off").c_str(),
+                               [model](benchmark::State& s) { contact_evaluation_lanes<T, false>(s, model); });
+  benchmark::RegisterBenchmark((name + "/lanes/ledger_on").c_str(),
+                               [model](benchmark::State& s) { contact_evaluation_lanes<T, true>(s, model); });
 }
 
 }  // namespace
@@ -168,6 +317,7 @@ int main(int argc, char** argv) {
   demv::ProposedTangential total;
   total.check = demv::CoulombCheck::total;
   register_model("proposed_total_check", total);
+  benchmark::RegisterBenchmark("roofline/sqrt6_div4", roofline);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

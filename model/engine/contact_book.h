@@ -4,26 +4,20 @@
 // (forces from the kernel) and by the replay of a reference code's run
 // (forces recovered from the code's dumps), so both book the same way.
 //
-// Per contact and evaluation (book):
-//   pe_normal     += U(delta)                      (the normal slot's potential)
-//   pe_tangential += |F_e|^2 / (2 k_t)
-//   coupling      += -|F_prev|^2/2 (1/k_t - 1/k_t,prev)          (history update steps)
-//   diss_friction += -1/2 (F_start + F_e) . (v_t dt - ds_el)      (tangential_ledger.h)
-// A contact not evaluated in a pass has separated (end_broken):
-//   lost_at_separation += |F_prev|^2/(2 k_t,prev) - 1/2 F_prev . (v_t dt)
-//   (the spring's energy less the work its last force still does until the
-//   next half kick of velocity Verlet), and the last viscous power counts half
-//   a step more. Viscous power P = -F_visc . v_c with the full-step velocities,
-//   trapezoidal rule (book_viscous); state energies from the full step
-//   (update_state_energy).
+// The energy ledger is its own type (contact_ledger.h: its terms and what it
+// keeps of each contact); the book holds it, empty when the scene has none, and
+// calls it at each contact's evaluation, separation and viscous step.
+// A contact not evaluated in a pass has separated (end_broken). The viscous
+// step (book_viscous) runs in lanes over the open contacts, in order of first touch.
 // Episode times are the zero crossings of the overlap, interpolated linearly
 // between the steps on either side.
 //
 // Records live in slots of one vector (reused after separation); a host keeps
 // each contact's slot (the stepper, per candidate pair) or finds it by its pair
-// (`touch`, the replay). `settle` touches one record and its episode only, so
-// contacts can be evaluated in parallel; `add`, `open` and `end_broken` run in
-// a fixed order (first touch, then candidate order) so the sums do not depend
+// (`touch`, the replay). Evaluating a contact touches its record and its episode
+// only, so contacts can be evaluated in parallel; the host hands the pass's
+// ledger terms over in candidate order (add_pass), `open` and `end_broken` run in
+// a fixed order (first touch, then candidate order), so the sums do not depend
 // on the threads.
 #pragma once
 
@@ -44,43 +38,47 @@
 #include "../kernel/tangential_ledger.h"
 #include "../kernel/tangential_slot.h"
 #include "../kernel/tangential_stiffness.h"
+#include "contact_ledger.h"
 #include "features.h"
 #include "observer.h"
 #include "scene.h"
 
 namespace demv {
 
+/// A contact's record from first touch to separation: its model's history, its pair, its
+/// episode and what the ledger keeps of it (nothing without the ledger).
+template <std::size_t HistorySize, bool WithLedger>
+struct ContactRecord {
+  std::array<double, HistorySize> history{};
+  std::size_t i = 0;
+  long j = 0;  // particle index, or -1 - wall
+  bool open = false;
+  double last_overlap = 0.0;  // at the last evaluation
+  long seen = -1;             // the pass that last evaluated it
+  // the episode's extremes so far (written into the episode when it ends, or at the run's end)
+  double max_overlap = 0.0;
+  double max_normal_force = 0.0;
+  std::size_t episode = 0;
+  std::int32_t* owner = nullptr;  // the host's slot of it (a stepper's candidate), cleared when it closes
+  [[no_unique_address]] typename ContactLedger<WithLedger>::RecordState ls;  // the ledger's, empty without it
+
+  /// Evaluated in `pass` with this overlap and normal force (thread-safe: the record's own fields).
+  void mark(long pass, double overlap, double f_normal) {
+    last_overlap = overlap;
+    seen = pass;
+    max_overlap = std::max(max_overlap, overlap);
+    max_normal_force = std::max(max_normal_force, f_normal);
+  }
+};
+
 template <std::size_t HistorySize, unsigned F>
 class ContactBook {
-  static constexpr bool kUseLedger = has(F, kLedger);
   static constexpr bool kUseRotation = has(F, kRotation);
 
-  struct PendingViscous {
-    V3<double> n{};
-    double arm_i = 0.0, arm_j = 0.0;  // radii in the relative rotational velocity
-    double f_normal = 0.0;  // applied normal damping force along n
-    V3<double> f_tangential{};
-    double power_normal = 0.0;  // viscous power at the last full step
-    double power_tangential = 0.0;
-  };
-  /// What the ledger keeps of a contact between steps.
-  struct LedgerState {
-    V3<double> f_prev{};  // elastic tangential force at the last step's end
-    double kt_prev = 0.0;
-    PendingViscous pending;
-  };
-  struct NoLedgerState {};
-
  public:
-  struct Record {
-    std::array<double, HistorySize> history{};
-    std::size_t i = 0;
-    long j = 0;  // particle index, or -1 - wall
-    bool open = false;
-    double last_overlap = 0.0;
-    std::size_t episode = 0;
-    [[no_unique_address]] std::conditional_t<kUseLedger, LedgerState, NoLedgerState> ls;  // ledger only
-  };
+  using Ledger = ContactLedger<has(F, kLedger)>;
+
+  using Record = ContactRecord<HistorySize, has(F, kLedger)>;
 
   explicit ContactBook(Scene& scene) : s_(scene) {}
 
@@ -88,8 +86,7 @@ class ContactBook {
   void begin_pass() {
     ++pass_;
     samples_.clear();
-    pe_normal_pass_ = 0.0;
-    pe_tangential_pass_ = 0.0;
+    ledger_.begin_pass();
   }
 
   /// No record (a candidate pair that has not touched yet).
@@ -102,6 +99,7 @@ class ContactBook {
     return r.open && r.i == i && r.j == j;
   }
   Record& at(std::int32_t slot) { return records_[static_cast<std::size_t>(slot)]; }
+  const Record& at(std::int32_t slot) const { return records_[static_cast<std::size_t>(slot)]; }
 
   /// The episode of a record evaluated before it is opened (none yet).
   static constexpr std::size_t kNoEpisode = std::numeric_limits<std::size_t>::max();
@@ -113,10 +111,7 @@ class ContactBook {
 
   /// Room for n records at once without growing by doubling (n: the candidate
   /// contacts, at least as many as can touch together).
-  void reserve(std::size_t n) {
-    records_.reserve(n);
-    seen_.reserve(n);
-  }
+  void reserve(std::size_t n) { records_.reserve(n); }
 
   /// Opens the record of contact (i, j) at its first touch and returns its
   /// slot (not thread-safe: it may grow the storage and the episode list).
@@ -129,11 +124,9 @@ class ContactBook {
     } else {
       slot = static_cast<std::int32_t>(records_.size());
       records_.emplace_back();
-      seen_.push_back(-1);
     }
     Record& rec = records_[static_cast<std::size_t>(slot)];
     rec = Record{};
-    seen_[static_cast<std::size_t>(slot)] = -1;
     rec.i = i;
     rec.j = j;
     rec.open = true;
@@ -156,21 +149,25 @@ class ContactBook {
   /// evaluates new contacts before it opens them in order): the history and
   /// ledger state move in, the episode takes the evaluation's extremes. The same
   /// record as opening first and evaluating after.
-  std::int32_t open_evaluated(std::size_t i, long j, double time, bool update_history, const Record& evaluated,
-                              double overlap, double f_normal) {
+  std::int32_t open_evaluated(std::size_t i, long j, double time, bool update_history, const Record& evaluated) {
     const std::int32_t slot = open(i, j, time, update_history);
     Record& rec = at(slot);
     rec.history = evaluated.history;
     rec.ls = evaluated.ls;
-    mark(slot, overlap);
-    note_extremes(rec, overlap, f_normal);
+    rec.last_overlap = evaluated.last_overlap;
+    rec.seen = pass_;
+    rec.max_overlap = evaluated.max_overlap;
+    rec.max_normal_force = evaluated.max_normal_force;
     return slot;
   }
 
-  /// The contact in `slot` is evaluated in this pass (thread-safe: touches its own entries only).
-  void mark(std::int32_t slot, double overlap) {
-    records_[static_cast<std::size_t>(slot)].last_overlap = overlap;
-    seen_[static_cast<std::size_t>(slot)] = pass_;
+  /// The pass under way (Record::mark).
+  long pass() const { return pass_; }
+
+  /// The contact in `slot` is evaluated in this pass with this overlap and normal force
+  /// (thread-safe: touches its own record only).
+  void mark(std::int32_t slot, double overlap, double f_normal) {
+    records_[static_cast<std::size_t>(slot)].mark(pass_, overlap, f_normal);
   }
 
   /// The record of contact (i, j), found by its pair (j < 0: wall -1 - j),
@@ -178,7 +175,7 @@ class ContactBook {
   Record& touch(std::size_t i, long j, double overlap, double time, bool update_history) {
     auto [it, inserted] = keyed_.try_emplace(key(i, j), kNoRecord);
     if (inserted) it->second = open(i, j, time, update_history);
-    mark(it->second, overlap);
+    at(it->second).last_overlap = overlap;  // book() marks it
     return at(it->second);
   }
 
@@ -191,69 +188,15 @@ class ContactBook {
     }
   }
 
-  /// The ledger terms of one evaluated contact, summed by `add` in a fixed order.
-  struct LedgerIncrement {
-    double pe_normal = 0.0;
-    double pe_tangential = 0.0;
-    double coupling = 0.0;
-    double friction = 0.0;
-    bool history_update = false;
-  };
-
-  /// What one evaluated contact leaves in its own record and episode: the
-  /// ledger's state for the next step and the extremes; returns its ledger
-  /// terms. Thread-safe: touches `rec` and its episode only.
-  LedgerIncrement settle(Record& rec, const ContactFrame<double>& frame, const ContactArms<double>& arms,
-                         const NormalResult<double>& nr, double kt, const TangentialOutput<double>& to,
-                         const V3<double>& vt, bool update_history) {
-    LedgerIncrement inc;
-    if constexpr (kUseLedger) {
-      inc.pe_normal = nr.potential();
-      inc.pe_tangential = spring_energy(to.f_elastic, kt);
-      inc.history_update = update_history;
-      if (update_history) {
-        inc.coupling = coupling_increment(squared_norm(rec.ls.f_prev), rec.ls.kt_prev, kt);
-        inc.friction = friction_increment(to.f_start, to.f_elastic, vt, s_.dt, kt);
-      }
-      rec.ls.f_prev = to.f_elastic;
-      rec.ls.kt_prev = kt;
-      PendingViscous& pv = rec.ls.pending;
-      pv.n = frame.n;
-      pv.arm_i = arms.velocity_i;
-      pv.arm_j = arms.velocity_j;
-      pv.f_normal = nr.f_damping;
-      pv.f_tangential = to.f_viscous;
-    } else {
-      (void)arms;
-      (void)kt;
-      (void)vt;
-      (void)update_history;
-    }
-    note_extremes(rec, frame.overlap, nr.f_total);
-    return inc;
-  }
-
-  /// The episode's largest overlap and normal force so far (thread-safe: its own episode).
-  void note_extremes(const Record& rec, double overlap, double f_normal) {
+  /// The record's extremes into its episode (when it ends, or at the run's end).
+  void write_extremes(const Record& rec) {
     if (ContactEpisode* e = kept_episode(rec)) {
-      e->max_overlap = std::max(e->max_overlap, overlap);
-      e->max_normal_force = std::max(e->max_normal_force, f_normal);
+      e->max_overlap = rec.max_overlap;
+      e->max_normal_force = rec.max_normal_force;
     }
   }
 
-  /// Adds one contact's ledger terms (call in the order of the contacts).
-  void add(const LedgerIncrement& inc) {
-    if constexpr (kUseLedger) {
-      pe_normal_pass_ += inc.pe_normal;
-      pe_tangential_pass_ += inc.pe_tangential;
-      if (inc.history_update) {
-        ledger_.coupling += inc.coupling;
-        ledger_.diss_friction += inc.friction;
-      }
-    } else {
-      (void)inc;
-    }
-  }
+  Ledger& ledger() { return ledger_; }
 
   ContactSample sample(std::size_t i, long j, const ContactFrame<double>& frame, const NormalResult<double>& nr,
                        const TangentialOutput<double>& to) const {
@@ -270,12 +213,32 @@ class ContactBook {
   }
   void add_sample(const ContactSample& cs) { samples_.push_back(cs); }
 
-  /// Books one evaluated contact: settle, add, and its sample.
+  /// Books one evaluated contact for a host that evaluates one contact at a time (the replay):
+  /// the ledger's terms (summed in the order of the calls by add_pass_terms), the record's
+  /// state, the episode's extremes and the sample.
   void book(Record& rec, std::size_t i, long j, const ContactFrame<double>& frame, const ContactArms<double>& arms,
             const NormalResult<double>& nr, double kt, const TangentialOutput<double>& to, const V3<double>& vt,
             bool update_history) {
-    add(settle(rec, frame, arms, nr, kt, to, vt, update_history));
+    const typename Ledger::template Terms<double> t =
+        Ledger::terms(nr, to, kt, rec_f_prev(rec), rec_kt_prev(rec), vt, s_.dt, update_history);
+    pass_terms_.push_back(Ledger::pass_terms(t, 0));
+    Ledger::settle(rec.ls, 0, frame, arms, nr, to, kt);
+    rec.mark(pass_, frame.overlap, nr.f_total);
     add_sample(sample(i, j, frame, nr, to));
+  }
+  /// The terms book() collected, into the ledger (once per pass, after the contacts).
+  void add_pass_terms(bool update_history) {
+    ledger_.add_pass(pass_terms_.size(), [&](std::size_t k) { return pass_terms_[k]; }, update_history, 1);
+    pass_terms_.clear();
+  }
+  /// The ledger state a record carries into its evaluation (zero without the ledger).
+  static V3<double> rec_f_prev(const Record& rec) {
+    if constexpr (Ledger::kOn) return rec.ls.f_prev;
+    else return V3<double>{};
+  }
+  static double rec_kt_prev(const Record& rec) {
+    if constexpr (Ledger::kOn) return rec.ls.kt_prev;
+    else return 0.0;
   }
 
   /// end_broken for a host that knows how many distinct open records it
@@ -296,24 +259,21 @@ class ContactBook {
     bool any_broken = false;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(|| : any_broken)
     for (std::ptrdiff_t k = 0; k < n_open; ++k)
-      any_broken = any_broken || seen_[static_cast<std::size_t>(open_[static_cast<std::size_t>(k)])] != pass_;
+      any_broken = any_broken || records_[static_cast<std::size_t>(open_[static_cast<std::size_t>(k)])].seen != pass_;
     if (!any_broken) return;
     std::size_t kept = 0;
     for (std::size_t k = 0; k < open_.size(); ++k) {
       const std::int32_t slot = open_[k];
       Record& rec = at(slot);
-      if (seen_[static_cast<std::size_t>(slot)] == pass_) {
+      if (rec.seen == pass_) {
         open_[kept++] = slot;
         continue;
       }
       const std::size_t i = rec.i;
       const long j = rec.j;
-      if constexpr (kUseLedger) {
-        const V3<double> du = s_.dt * tangential_velocity(i, j, rec.ls.pending);
-        ledger_.lost_at_separation += spring_energy(rec.ls.f_prev, rec.ls.kt_prev) - 0.5 * dot(rec.ls.f_prev, du);
-        ledger_.diss_normal += 0.5 * s_.dt * rec.ls.pending.power_normal;
-        ledger_.diss_tangential += 0.5 * s_.dt * rec.ls.pending.power_tangential;
-      }
+      if constexpr (Ledger::kOn) ledger_.separate(rec.ls, tangential_velocity(i, j, rec.ls), s_.dt);
+      write_extremes(rec);
+      if (rec.owner) *rec.owner = kNoRecord;
       if (ContactEpisode* e = kept_episode(rec)) e->end_time = crossing_time(time, rec.last_overlap, overlap_at(i, j, 0.0));
       rec.open = false;
       free_.push_back(slot);
@@ -322,66 +282,40 @@ class ContactBook {
     open_.resize(kept);
   }
 
-  /// Viscous power of this step's forces with the full-step velocities,
-  /// integrated by the trapezoidal rule (nothing is booked at set-up).
+  /// Viscous power of this step's forces with the full-step velocities, integrated by the
+  /// trapezoidal rule (nothing is booked at set-up): each open record's step in lanes, the
+  /// trapezoids summed in order of first touch (blocked_sum.h; threads share the records).
   void book_viscous(bool setup) {
-    if constexpr (kUseLedger) {
-      const auto n_open = static_cast<std::ptrdiff_t>(open_.size());
+    if constexpr (Ledger::kOn) {
+      const std::size_t n = open_.size();
+      viscous_terms_.resize(n);
       const int threads = std::max(1, s_.threads);
-      if (threads == 1) {  // one pass: each record's increments added as they come, in order of first touch
-        for (const std::int32_t slot : open_) {
-          const std::pair<double, double> inc = viscous_step(at(slot));
-          if (!setup) add_viscous(inc);
-        }
-        return;
-      }
-      // each record's powers and increments in parallel, summed in order of first touch
-      viscous_increments_.resize(open_.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
-      for (std::ptrdiff_t k = 0; k < n_open; ++k)
-        viscous_increments_[static_cast<std::size_t>(k)] = viscous_step(at(open_[static_cast<std::size_t>(k)]));
-      if (!setup)
-        for (const auto& inc : viscous_increments_) add_viscous(inc);
+      const auto groups = static_cast<std::ptrdiff_t>((n + kLaneWidth - 1) / kLaneWidth);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > kSumBlock)
+      for (std::ptrdiff_t g = 0; g < groups; ++g) viscous_lanes(static_cast<std::size_t>(g) * kLaneWidth);
+      if (!setup) ledger_.add_viscous(n, [&](std::size_t k) { return viscous_terms_[k]; }, threads);
     } else {
       (void)setup;
     }
   }
 
-  /// book_viscous for a host whose threads each evaluated their own records:
-  /// slots_of(r, visit) calls visit(slot) for every open record thread r
-  /// evaluated (all threads together: every open record once). Each record's
-  /// step runs on that thread; the increments add up in order of first touch,
-  /// as in book_viscous.
-  template <class SlotsOf>
-  void book_viscous_by(bool setup, int threads, SlotsOf&& slots_of) {
-    if constexpr (kUseLedger) {
-      viscous_by_slot_.resize(records_.size());
-#pragma omp parallel for schedule(static, 1) num_threads(threads)
-      for (int r = 0; r < threads; ++r)
-        slots_of(r, [&](std::int32_t slot) { viscous_by_slot_[static_cast<std::size_t>(slot)] = viscous_step(at(slot)); });
-      if (!setup)
-        for (const std::int32_t slot : open_) add_viscous(viscous_by_slot_[static_cast<std::size_t>(slot)]);
-    } else {
-      (void)setup;
-      (void)threads;
-      (void)slots_of;
-    }
-  }
-
-  /// Kinetic, gravitational and spring energies of the full step.
+  /// Kinetic, gravitational and spring energies of the full step (the particles' sums in their
+  /// order, blocked_sum.h).
   void update_state_energy() {
-    if constexpr (!kUseLedger) return;
-    double ke_t = 0.0, ke_r = 0.0, pe_g = 0.0;
-    for (const Particle& p : s_.particles) {
-      ke_t += 0.5 * p.mass * p.v.squaredNorm();
-      if constexpr (kUseRotation) ke_r += 0.5 * p.inertia() * p.w.squaredNorm();
-      if constexpr (has(F, kGravity)) pe_g -= p.mass * s_.gravity.dot(p.x);
+    if constexpr (Ledger::kOn) {
+      std::array<double, 3> sums = {0.0, 0.0, 0.0};
+      blocked_sum(
+          sums, s_.particles.size(),
+          [&](std::size_t k) {
+            const Particle& p = s_.particles[k];
+            std::array<double, 3> t = {0.5 * p.mass * p.v.squaredNorm(), 0.0, 0.0};
+            if constexpr (kUseRotation) t[1] = 0.5 * p.inertia() * p.w.squaredNorm();
+            if constexpr (has(F, kGravity)) t[2] = -(p.mass * s_.gravity.dot(p.x));
+            return t;
+          },
+          std::max(1, s_.threads), state_partials_);
+      ledger_.set_state(sums[0], sums[1], sums[2]);
     }
-    ledger_.ke_trans = ke_t;
-    ledger_.ke_rot = ke_r;
-    ledger_.pe_grav = pe_g;
-    ledger_.pe_normal = pe_normal_pass_;
-    ledger_.pe_tangential = pe_tangential_pass_;
   }
 
   void publish(StepObserver& observer, long step) const { publish(observer, step, s_.particles); }
@@ -393,18 +327,19 @@ class ContactBook {
     view.time = static_cast<double>(step) * s_.dt;
     view.particles = particles;
     view.contacts = samples_;
-    view.ledger = kUseLedger ? &ledger_ : nullptr;
+    view.ledger = ledger_.view();
     observer.on_step(view);
   }
 
   /// The run's result; the episodes move into it (the book is done).
   RunResult result() {
+    for (const std::int32_t slot : open_) write_extremes(at(slot));
     RunResult r;
     r.episodes = std::move(episodes_);
     r.episode_count = episode_count_;
-    r.ledger = kUseLedger;
+    r.ledger = Ledger::kOn;
     r.features = F;
-    if constexpr (kUseLedger) r.final_ledger = ledger_;
+    if constexpr (Ledger::kOn) r.final_ledger = ledger_.totals();
     return r;
   }
 
@@ -430,29 +365,45 @@ class ContactBook {
     return pi.radius + pj.radius - d.norm();
   }
 
-  /// A record's viscous powers with the current velocities (kept for the next
-  /// step) and its trapezoids dt/2 (P(t - dt) + P(t)), normal and tangential.
-  std::pair<double, double> viscous_step(Record& rec) const {
-    const Vec3 zero = Vec3::Zero();
+  /// The viscous step of the open records [k0, k0 + kLaneWidth) (fewer at the end): their powers
+  /// with the current velocities (kept for the next step) and their trapezoids dt/2 (P(t - dt) +
+  /// P(t)), normal and tangential, into viscous_terms_.
+  void viscous_lanes(std::size_t k0) {
+    using L = Lanes;
+    const std::size_t n = std::min(kLaneWidth, open_.size() - k0);
+    std::array<Record*, kLaneWidth> rec{};
+    for (std::size_t k = 0; k < kLaneWidth; ++k) rec[k] = &at(open_[k0 + std::min(k, n - 1)]);
+    const auto of = [&](auto get) { return L([&](auto k) { return get(*rec[k]); }); };
+    const auto of3 = [&](auto get) {
+      return V3<L>(of([&](const Record& r) { return get(r).x; }), of([&](const Record& r) { return get(r).y; }),
+                   of([&](const Record& r) { return get(r).z; }));
+    };
+    const auto& ps = s_.particles;
+    // a wall's lanes read particle i as j, and take zero for its velocities (as the scalar step does)
+    const Mask<L> wall = L([&](auto k) { return rec[k]->j < 0 ? 1.0 : 0.0; }) > 0.5;
+    const auto pj = [&](const Record& r) -> const Particle& { return ps[r.j < 0 ? r.i : static_cast<std::size_t>(r.j)]; };
+    const V3<L> vi = of3([&](const Record& r) { return v3(ps[r.i].v); });
+    const V3<L> vj = select(wall, zero3<L>(), of3([&](const Record& r) { return v3(pj(r).v); }));
+    const V3<L> vr = vi - vj;
+    const V3<L> n3 = of3([](const Record& r) { return r.ls.n; });
+    V3<L> wr{};
+    if constexpr (kUseRotation) {
+      const L arm_i = of([](const Record& r) { return r.ls.arm_i; });
+      const L arm_j = of([](const Record& r) { return r.ls.arm_j; });
+      wr = arm_i * of3([&](const Record& r) { return v3(ps[r.i].w); }) +
+           select(wall, zero3<L>(), V3<L>(arm_j * of3([&](const Record& r) { return v3(pj(r).w); })));
+    }
+    const V3<L> vt = (vr - dot(vr, n3) * n3) - cross(wr, n3);
+    const auto [p_normal, p_tangential] = viscous_powers(of([](const Record& r) { return r.ls.f_normal; }), n3,
+                                                         of3([](const Record& r) { return r.ls.f_tangential; }), vr, vt);
     const double half_dt = 0.5 * s_.dt;
-    const std::size_t i = rec.i;
-    const long j = rec.j;
-    PendingViscous& pv = rec.ls.pending;
-    const Particle& pi = s_.particles[i];
-    const V3<double> vr = v3(pi.v - (j < 0 ? zero : s_.particles[static_cast<std::size_t>(j)].v));
-    const double p_normal = -pv.f_normal * dot(vr, pv.n);
-    const double p_tangential = -dot(pv.f_tangential, tangential_velocity(i, j, pv));
-    const std::pair<double, double> inc{half_dt * (pv.power_normal + p_normal),
-                                        half_dt * (pv.power_tangential + p_tangential)};
-    pv.power_normal = p_normal;
-    pv.power_tangential = p_tangential;
-    return inc;
-  }
-
-  /// Books one record's viscous trapezoids (normal, tangential).
-  void add_viscous(const std::pair<double, double>& inc) {
-    ledger_.diss_normal += inc.first;
-    ledger_.diss_tangential += inc.second;
+    const L inc_normal = half_dt * (of([](const Record& r) { return r.ls.power_normal; }) + p_normal);
+    const L inc_tangential = half_dt * (of([](const Record& r) { return r.ls.power_tangential; }) + p_tangential);
+    for (std::size_t k = 0; k < n; ++k) {
+      viscous_terms_[k0 + k] = {inc_normal[k], inc_tangential[k]};
+      rec[k]->ls.power_normal = p_normal[k];
+      rec[k]->ls.power_tangential = p_tangential[k];
+    }
   }
 
   /// Time at which the overlap crossed zero between the previous step and this one.
@@ -462,7 +413,7 @@ class ContactBook {
 
   /// Relative tangential velocity at contact (i, j) with the current particle
   /// velocities and the contact geometry of the last evaluation.
-  DEMV_INLINE V3<double> tangential_velocity(std::size_t i, long j, const PendingViscous& pv) const {
+  DEMV_INLINE V3<double> tangential_velocity(std::size_t i, long j, const typename Ledger::RecordState& pv) const {
     const Vec3 zero = Vec3::Zero();
     const Particle& pi = s_.particles[i];
     const bool wall = j < 0;
@@ -475,18 +426,16 @@ class ContactBook {
 
   Scene& s_;
   std::vector<Record> records_;                            // by slot
-  std::vector<long> seen_;                                 // by slot: the pass that last evaluated it
-  std::vector<std::pair<double, double>> viscous_increments_;  // by open record: this step's trapezoids
-  std::vector<std::pair<double, double>> viscous_by_slot_;     // by slot: this step's trapezoids (book_viscous_by)
+  std::vector<ViscousTerms> viscous_terms_;  // by open record: this step's trapezoids
+  std::vector<PassTerms> pass_terms_;         // book(): the pass's terms, in the order of the calls
+  std::vector<std::array<double, 3>> state_partials_;  // blocked sums of the particles' energies
   std::vector<std::int32_t> free_;                         // slots of closed records, reused last-in first-out
   std::vector<std::int32_t> open_;                         // slots of the open records, in order of first touch
   std::unordered_map<std::uint64_t, std::int32_t> keyed_;  // (i, j) -> slot, for `touch` only
   std::vector<ContactSample> samples_;
   std::vector<ContactEpisode> episodes_;  // the first kMaxKeptEpisodes (observer.h)
   std::size_t episode_count_ = 0;
-  EnergyLedger ledger_;
-  double pe_normal_pass_ = 0.0;
-  double pe_tangential_pass_ = 0.0;
+  [[no_unique_address]] Ledger ledger_;
   long pass_ = 0;
 };
 

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "../kernel/inline.h"
+#include "../kernel/lanes.h"
 #include "../kernel/vec3.h"
 
 namespace demv {
@@ -38,6 +39,25 @@ struct Domain {
       } else {
         d[k] -= L * std::nearbyint(d[k] / L);
       }
+    }
+    return d;
+  }
+
+  /// nearest() for a register of differences (lanes.h): the same branches as masks, per axis.
+  template <class L>
+  DEMV_INLINE V3<L> nearest_lanes(V3<L> d) const {
+    L* c[3] = {&d.x, &d.y, &d.z};
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic[k]) continue;
+      const double L_k = length(k);
+      const double half = 0.5 * L_k;
+      L& x = *c[k];
+      const Mask<L> inside_half = (x <= half) && (x >= -half);
+      if (all(inside_half)) continue;  // the common case: no lane needs an image
+      const Mask<L> inside_box = (x < L_k) && (x > -L_k);
+      const L once = x + select(x > 0.0, L(-L_k), L(L_k));
+      const L many = all(inside_half || inside_box) ? x : L(x - L_k * nearbyint_lanes(L(x / L_k)));
+      x = select(inside_half, x, select(inside_box, once, many));
     }
     return d;
   }

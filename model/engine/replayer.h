@@ -129,6 +129,7 @@ class Replayer {
     gather_contacts(d);
     solve_pair_forces(k, d);
     for (const Contact& c : contacts_) evaluate(c, update, static_cast<double>(k) * s_.dt);
+    book_.add_pass_terms(update);
     book_.end_broken(static_cast<double>(k) * s_.dt);
     for (std::size_t p = 0; p < ps.size(); ++p) {
       ps[p].v = d.atoms[p].v;

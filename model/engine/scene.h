@@ -15,16 +15,19 @@
 
 namespace demv {
 
+/// The fields the contact loop reads and writes come first and together (x, v, w, f, t: the
+/// stepper gathers x, v, w of a contact's particles and adds to f and t), so that they share as
+/// few cache lines as the 144 bytes of a particle allow.
 struct Particle {
-  int id = 0;
-  int material = 0;
-  double radius = 0.0;
-  double mass = 0.0;
   Vec3 x = Vec3::Zero();
   Vec3 v = Vec3::Zero();
   Vec3 w = Vec3::Zero();
   Vec3 f = Vec3::Zero();
   Vec3 t = Vec3::Zero();
+  double radius = 0.0;
+  double mass = 0.0;
+  int id = 0;
+  int material = 0;
   double inertia() const { return kInertiaFactor * mass * radius * radius; }
 };
 

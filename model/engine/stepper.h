@@ -87,6 +87,7 @@
 #include "../kernel/tangential_slot.h"
 #include "cell_order.h"
 #include "contact_book.h"
+#include "contact_lanes.h"
 #include "neighbor_list.h"
 #include "features.h"
 #include "observer.h"
@@ -102,56 +103,36 @@ class Stepper {
   static constexpr bool kUseGravity = has(F, kGravity);
   static constexpr bool kUsePeriodic = has(F, kPeriodic);
   using Book = ContactBook<T::history_size, F>;
-
-  /// A candidate contact: particle i with particle j, or with wall -1 - j.
-  struct Candidate {
-    std::uint32_t i = 0;
-    std::int32_t j = 0;
-    std::int32_t slot = Book::kNoRecord;  // its record in the book while it touches
-    std::int32_t outcome = -1;  // threads: its entry of outcome_ when it touches a shared particle
-    double r_eff = 0.0;  // R*: R_i R_j / (R_i + R_j), R_i for a wall
-    double m_eff = 0.0;  // m*: m_i m_j / (m_i + m_j), m_i for a wall
-  };
+  using Ledger = typename Book::Ledger;
+  using Lanes_ = ContactLanes<T, F & kLaneFeatures>;
+  using Batch = typename Lanes_::Batch;
+  using Candidate = LaneCandidate;
   /// A particle's half-step kicks: dt/2 / m and dt/2 / I.
   struct Kick {
     double v = 0.0;
     double w = 0.0;
-  };
-  /// A touching contact ready for its tangential model: the first stages' results.
-  struct Prepared {
-    std::size_t k = 0;  // its candidate
-    ContactFrame<double> frame;
-    ContactArms<double> arms;
-    ContactVelocity<double> cv;
-    NormalResult<double> nr;
-    TangentialStiffness<double> ts;
   };
   /// A new contact met by the threaded pass: evaluated on a fresh record (the
   /// state opening gives it, with no episode yet), opened in candidate order after.
   struct Fresh {
     std::size_t k = 0;  // its candidate
     typename Book::Record rec;
-    double overlap = 0.0;
-    double f_normal = 0.0;
   };
   static constexpr int kShared = -1;     // owner_: touched by the candidates of more than one range
   static constexpr int kUntouched = -2;  // owner_: by no candidate
   /// Candidates a batch holds (stepper.h head).
-  static constexpr std::size_t kBatch = 32;
-  using Batch = std::array<Prepared, kBatch>;
-  enum : std::uint8_t { kApart = 0, kTouching = 1 };
+  static constexpr std::size_t kBatch = kContactBatch;
   /// What an evaluated contact applies, kept until a shared particle sums it.
   struct Outcome {
     Vec3 force = Vec3::Zero();  // on i (minus on j)
     Vec3 torque_i = Vec3::Zero();
     Vec3 torque_j = Vec3::Zero();
   };
-  using Increment = typename Book::LedgerIncrement;
 
  public:
   Stepper(Scene& scene, const T& model)
-      : s_(scene), model_(model), book_(scene), neighbors_(scene.skin), threads_(std::max(1, scene.threads)),
-        batches_(static_cast<std::size_t>(threads_)) {}
+      : s_(scene), model_(model), book_(scene), lanes_(scene, model), neighbors_(scene.skin),
+        threads_(std::max(1, scene.threads)), batches_(static_cast<std::size_t>(threads_)) {}
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
@@ -162,7 +143,7 @@ class Stepper {
     compute_forces(/*update_history=*/false, 0.0, observer.wants_contacts(0), /*moved=*/false);
     add_gravity_to_all();
     if constexpr (kUseLedger) {
-      book_viscous(/*setup=*/true);
+      book_.book_viscous(/*setup=*/true);
       book_.update_state_energy();
     }
     publish(observer, 0);
@@ -173,7 +154,7 @@ class Stepper {
       compute_forces(/*update_history=*/true, static_cast<double>(step) * dt, observer.wants_contacts(step), moved);
       final_integrate();
       if constexpr (kUseLedger) {
-        book_viscous(/*setup=*/false);
+        book_.book_viscous(/*setup=*/false);
         book_.update_state_energy();
       }
       publish(observer, step);
@@ -302,30 +283,11 @@ class Stepper {
     }
   }
 
-  /// The frame of candidate c into `frame`; false, without a square root, when
-  /// the pair is certainly apart: centres farther than (1 + 1e-12) (R_i + R_j),
-  /// far beyond the rounding of |d| (a closer pair gets its frame, whose overlap
-  /// decides exactly).
-  DEMV_INLINE bool frame_unless_apart(const Candidate& c, ContactFrame<double>& frame) const {
-    const auto& ps = s_.particles;
-    const Particle& pi = ps[c.i];
-    if (c.j < 0) {
-      const Wall& w = s_.walls[static_cast<std::size_t>(-c.j - 1)];
-      frame = sphere_plane_frame(v3(pi.x), pi.radius, v3(w.point), v3(w.normal));
-      return true;
-    }
-    const Particle& pj = ps[static_cast<std::size_t>(c.j)];
-    const Vec3 d = kUsePeriodic ? s_.domain.nearest(pi.x - pj.x) : Vec3(pi.x - pj.x);
-    const double reach = (1.0 + 1e-12) * (pi.radius + pj.radius);
-    if (d.squaredNorm() > reach * reach) return false;
-    frame = sphere_sphere_frame(v3(pi.x), v3(kUsePeriodic ? Vec3(pi.x - d) : pj.x), pi.radius, pj.radius);
-    return true;
-  }
-
   /// The force pass on particles whose force sums are zero; gravity is the
   /// caller's (the set-up adds it after, a step in final_integrate).
   void compute_forces(bool update_history, double time, bool want_samples, bool moved) {
     book_.begin_pass();
+    ++pass_;
     if (neighbors_.update(s_, moved)) attach_candidates();
     if (want_samples) samples_.resize(candidates_.size());
     if (threads_ == 1 || !update_history) {  // the set-up: every contact new, none worth a thread's fresh list
@@ -333,6 +295,70 @@ class Stepper {
     } else {
       evaluate_in_parallel(update_history, time, want_samples);
     }
+    // the ledger's terms, in candidate order (a candidate apart adds none)
+    if constexpr (kUseLedger)
+      book_.ledger().add_pass(candidates_.size(), [&](std::size_t k) { return touched(k) ? terms_[k] : PassTerms{}; },
+                              update_history, threads_);
+  }
+
+  /// Opens the record of a candidate at its first touch (its slot, cleared when the record closes).
+  void open_for(Candidate& c, double time, bool update_history) {
+    c.slot = book_.open(c.i, c.j, time, update_history);
+    book_.at(c.slot).owner = &c.slot;
+  }
+
+  /// What stages 2 and 3 will read and write of a touching candidate, asked for ahead: its record
+  /// and its particles' force sums (the lines stage 1 has not brought in).
+  DEMV_INLINE void prefetch_for_stages(const Candidate& c) const {
+    if (c.slot != Book::kNoRecord) __builtin_prefetch(&book_.at(c.slot), 1);
+    __builtin_prefetch(&s_.particles[c.i].f, 1);
+    if (c.j >= 0) __builtin_prefetch(&s_.particles[static_cast<std::size_t>(c.j)].f, 1);
+  }
+
+  /// Candidate k touched in this pass.
+  bool touched(std::size_t k) const { return touched_pass_[k] == pass_; }
+
+  /// Calls fn(k0, k1, walls) for the batches of candidates [begin, end): at most kBatch each,
+  /// pairs and walls apart.
+  template <class Fn>
+  void for_each_batch(std::size_t begin, std::size_t end, Fn&& fn) const {
+    for (std::size_t k0 = begin; k0 < end;) {
+      const bool walls = k0 >= pair_candidates_;
+      const std::size_t k1 = std::min({end, k0 + kBatch, walls ? end : pair_candidates_});
+      fn(k0, k1, walls);
+      k0 = k1;
+    }
+  }
+
+  /// What stage 3 does for the touching contact t of batch b, whoever's record it is: its ledger
+  /// terms and sample kept by candidate (thread-safe: candidate k's own entries).
+  DEMV_INLINE void keep(const Batch& b, std::size_t t, bool want_samples) {
+    const std::size_t k = b.k[t];
+    touched_pass_[k] = pass_;
+    if constexpr (kUseLedger) terms_[k] = b.terms(t);
+    if (want_samples) {
+      const Candidate& c = candidates_[k];
+      ContactSample& cs = samples_[k];
+      cs.i = s_.particles[c.i].id;
+      cs.j = c.j < 0 ? c.j : s_.particles[static_cast<std::size_t>(c.j)].id;
+      cs.overlap = b.touching_overlap[t];
+      cs.fn = b.fn[t];
+      cs.ft = Vec3(b.ftx[t], b.fty[t], b.ftz[t]);
+      cs.fe = Vec3(b.fex[t], b.fey[t], b.fez[t]);
+      cs.lambda = b.lambda[t];
+      cs.state = b.slip_state(t);
+    }
+  }
+
+  /// The outcome of the touching contact t of batch b: the force on i and the torques.
+  static Outcome outcome_of(const Batch& b, std::size_t t) {
+    Outcome o;
+    o.force = Vec3(b.fx[t], b.fy[t], b.fz[t]);
+    if constexpr (kUseRotation) {
+      o.torque_i = Vec3(b.tix[t], b.tiy[t], b.tiz[t]);
+      o.torque_j = Vec3(b.tjx[t], b.tjy[t], b.tjz[t]);
+    }
+    return o;
   }
 
   /// Contact o's share of the sums of particle i (+force) and of particle j
@@ -368,53 +394,55 @@ class Stepper {
   }
 
   /// One thread: the candidates in batches (stepper.h head); in candidate order
-  /// each touching contact is opened, evaluated, booked and added to its
+  /// each touching contact is opened, evaluated (in lanes), booked and added to its
   /// particles. The same operations in the same order as evaluate_in_parallel:
   /// each particle's sum starts at zero and takes its contacts in candidate
   /// order, then gravity.
   void evaluate_serially(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
     long pairs = 0, walls = 0;
-    Batch& batch = batches_[0];
-    for (std::size_t k0 = 0; k0 < candidates_.size(); k0 += kBatch) {
-      const std::size_t touching = prepare_batch(k0, batch);
-      for (std::size_t b = 0; b < touching; ++b) {  // stage 3, in candidate order
-        const Prepared& p = batch[b];
-        Candidate& c = candidates_[p.k];
-        if (!book_.holds(c.slot, c.i, c.j)) c.slot = book_.open(c.i, c.j, time, update_history);
+    Batch& b = batches_[0];
+    // particle i's sums while the candidates of one i follow each other (they are sorted by i): in
+    // registers, written back when i changes; no other candidate of the run reads them (j != i)
+    std::size_t run_i = ps.size();
+    Vec3 run_f = Vec3::Zero(), run_t = Vec3::Zero();
+    const auto flush = [&] {
+      if (run_i == ps.size()) return;
+      ps[run_i].f = run_f;
+      ps[run_i].t = run_t;
+    };
+    for_each_batch(0, candidates_.size(), [&](std::size_t k0, std::size_t k1, bool on_walls) {
+      lanes_.frames(candidates_.data(), k0, k1, on_walls, b);  // stage 1
+      for (std::size_t t = 0; t < b.n; ++t) {                  // new contacts open, in candidate order
+        Candidate& c = candidates_[b.k[t]];
+        if (c.slot == Book::kNoRecord) open_for(c, time, update_history);
+        prefetch_for_stages(c);
+      }
+      for (std::size_t t = 0; t < b.n; ++t) b.rec[t] = &book_.at(candidates_[b.k[t]].slot);
+      lanes_.forces(candidates_.data(), b, on_walls, update_history, want_samples, book_.pass());  // stage 2
+      for (std::size_t t = 0; t < b.n; ++t) {  // stage 3, in candidate order
+        const Candidate& c = candidates_[b.k[t]];
         ++(c.j < 0 ? walls : pairs);
-        book_.mark(c.slot, p.frame.overlap);
-        Outcome o;
-        const Increment inc = finish(c, p, book_.at(c.slot), update_history, o, want_samples ? &samples_[p.k] : nullptr);
-        if constexpr (kUseLedger) book_.add(inc);
-        if (want_samples) book_.add_sample(samples_[p.k]);
-        Particle& pi = ps[c.i];
-        add_to_i(pi.f, pi.t, o);
+        keep(b, t, want_samples);
+        if (want_samples) book_.add_sample(samples_[b.k[t]]);
+        const Outcome o = outcome_of(b, t);
+        if (c.i != run_i) {
+          flush();
+          run_i = c.i;
+          run_f = ps[run_i].f;
+          run_t = ps[run_i].t;
+        }
+        add_to_i(run_f, run_t, o);
         if (c.j >= 0) {
           Particle& pj = ps[static_cast<std::size_t>(c.j)];
           add_to_j(pj.f, pj.t, o);
         }
       }
-    }
+    });
+    flush();
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
     book_.end_broken(time, static_cast<std::size_t>(pairs + walls));  // one record per touching candidate
-  }
-
-  /// Stages 1 and 2 (stepper.h head) for the candidates [k0, k0 + kBatch): the
-  /// touching ones into batch[0, returned count), in candidate order (reads
-  /// the particles only).
-  DEMV_INLINE std::size_t prepare_batch(std::size_t k0, Batch& batch) const {
-    const std::size_t k1 = std::min(candidates_.size(), k0 + kBatch);
-    std::size_t touching = 0;
-    for (std::size_t k = k0; k < k1; ++k) {  // stage 1: the frames
-      Prepared& p = batch[touching];
-      if (!frame_unless_apart(candidates_[k], p.frame) || !(p.frame.overlap > 0.0)) continue;
-      p.k = k;
-      ++touching;
-    }
-    for (std::size_t b = 0; b < touching; ++b) prepare(candidates_[batch[b].k], batch[b]);  // stage 2
-    return touching;
   }
 
   /// Several threads: the three phases of the file's head.
@@ -422,49 +450,48 @@ class Stepper {
     auto& ps = s_.particles;
 
     // 1. each range of candidates by one thread, in batches; new contacts
-    //    evaluated on a fresh record and noted; then, the ranges in order, the
-    //    range's ledger terms and samples added by its own thread
+    //    evaluated on a fresh record and noted
     long pairs = 0, walls = 0;
     for (auto& f : fresh_) f.clear();
-#pragma omp parallel for ordered schedule(static, 1) num_threads(threads_) reduction(+ : pairs, walls)
+#pragma omp parallel for schedule(static, 1) num_threads(threads_) reduction(+ : pairs, walls)
     for (int r = 0; r < threads_; ++r) {
       std::vector<Fresh>& fresh = fresh_[static_cast<std::size_t>(r)];
-      Batch& batch = batches_[static_cast<std::size_t>(r)];
+      Batch& b = batches_[static_cast<std::size_t>(r)];
+      const std::size_t begin = range_start_[static_cast<std::size_t>(r)];
       const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
-      for (std::size_t k0 = range_start_[static_cast<std::size_t>(r)]; k0 < end; k0 += kBatch) {
-        const auto first = state_.begin() + static_cast<std::ptrdiff_t>(k0);
-        std::fill(first, first + static_cast<std::ptrdiff_t>(std::min(kBatch, end - k0)), kApart);
-        const std::size_t touching = prepare_batch(k0, batch);
-        for (std::size_t b = 0; b < touching; ++b) {
-          const Prepared& p = batch[b];
-          const Candidate& c = candidates_[p.k];
-          ContactSample* sample = want_samples ? &samples_[p.k] : nullptr;
-          ++(c.j < 0 ? walls : pairs);
-          Outcome o;
-          Increment inc;
-          if (book_.holds(c.slot, c.i, c.j)) {
-            book_.mark(c.slot, p.frame.overlap);
-            inc = finish(c, p, book_.at(c.slot), update_history, o, sample);
+      for_each_batch(begin, end, [&](std::size_t k0, std::size_t k1, bool on_walls) {
+        lanes_.frames(candidates_.data(), k0, k1, on_walls, b);
+        if (fresh.capacity() < fresh.size() + b.n)  // before the batch's pointers into it are taken
+          fresh.reserve(2 * (fresh.size() + b.n));
+        for (std::size_t t = 0; t < b.n; ++t) {
+          const Candidate& c = candidates_[b.k[t]];
+          prefetch_for_stages(c);
+          if (c.slot != Book::kNoRecord) {
+            b.rec[t] = &book_.at(c.slot);
           } else {
-            Fresh& nf = fresh.emplace_back();
-            nf.k = p.k;
+            Fresh& nf = fresh.emplace_back();  // reserved: the pointers stay
+            nf.k = b.k[t];
             nf.rec.episode = Book::kNoEpisode;
-            nf.overlap = p.frame.overlap;
-            nf.f_normal = p.nr.f_total;
-            inc = finish(c, p, nf.rec, update_history, o, sample);
+            b.rec[t] = &nf.rec;
           }
-          state_[p.k] = kTouching;
-          if constexpr (kUseLedger) increments_[static_cast<std::size_t>(r)].push_back(inc);
+        }
+        lanes_.forces(candidates_.data(), b, on_walls, update_history, want_samples, book_.pass());
+        for (std::size_t t = 0; t < b.n; ++t) {
+          const Candidate& c = candidates_[b.k[t]];
+          ++(c.j < 0 ? walls : pairs);
+          keep(b, t, want_samples);
+          const Outcome o = outcome_of(b, t);
           const bool own_i = owner_[c.i] == r;
           const bool own_j = c.j < 0 || owner_[static_cast<std::size_t>(c.j)] == r;
           if (!own_i || !own_j) outcome_[static_cast<std::size_t>(c.outcome)] = o;
           if (own_i) add_to_i(ps[c.i].f, ps[c.i].t, o);
           if (c.j >= 0 && own_j) add_to_j(ps[static_cast<std::size_t>(c.j)].f, ps[static_cast<std::size_t>(c.j)].t, o);
         }
-      }
-#pragma omp ordered
-      add_range_in_order(r, want_samples);
+      });
     }
+    if (want_samples)  // the samples, in candidate order
+      for (std::size_t k = 0; k < candidates_.size(); ++k)
+        if (touched(k)) book_.add_sample(samples_[k]);
 
     // 2. in candidate order (the ranges in order, each in order): new contacts
     //    open their record
@@ -473,7 +500,8 @@ class Stepper {
     for (std::vector<Fresh>& list : fresh_) {
       for (const Fresh& nf : list) {
         Candidate& c = candidates_[nf.k];
-        c.slot = book_.open_evaluated(c.i, c.j, time, update_history, nf.rec, nf.overlap, nf.f_normal);
+        c.slot = book_.open_evaluated(c.i, c.j, time, update_history, nf.rec);
+        book_.at(c.slot).owner = &c.slot;
       }
     }
     book_.end_broken(time, static_cast<std::size_t>(pairs + walls));  // one record per touching candidate
@@ -487,7 +515,7 @@ class Stepper {
       for (auto e = shared_start_[static_cast<std::size_t>(q)]; e < shared_start_[static_cast<std::size_t>(q) + 1]; ++e) {
         const std::uint32_t code = incidence_[e];
         const std::size_t k = code >> 1;
-        if (state_[k] != kTouching) continue;
+        if (!touched(k)) continue;
         const Outcome& o = outcome_[static_cast<std::size_t>(candidates_[k].outcome)];
         if ((code & 1u) == 0u) {
           add_to_i(f, t, o);
@@ -499,34 +527,6 @@ class Stepper {
       pp.f = f;
       pp.t = t;
     }
-  }
-
-  /// Range r's ledger terms and samples into the book, in candidate order (the
-  /// ranges take turns in order, so the sums run in candidate order throughout).
-  void add_range_in_order(int r, bool want_samples) {
-    if constexpr (kUseLedger) {
-      std::vector<Increment>& incs = increments_[static_cast<std::size_t>(r)];
-      for (const Increment& inc : incs) book_.add(inc);  // noted in candidate order
-      incs.clear();
-    }
-    if (!want_samples) return;
-    const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
-    for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < end; ++k)
-      if (state_[k] != kApart) book_.add_sample(samples_[k]);
-  }
-
-  /// The viscous ledger of the step: with threads, each record's viscous step
-  /// on the thread of its candidate's range (the thread that wrote it).
-  void book_viscous(bool setup) {
-    if (threads_ == 1 || setup) {  // after evaluate_serially
-      book_.book_viscous(setup);
-      return;
-    }
-    book_.book_viscous_by(setup, threads_, [&](int r, auto&& visit) {
-      const std::size_t end = range_start_[static_cast<std::size_t>(r) + 1];
-      for (std::size_t k = range_start_[static_cast<std::size_t>(r)]; k < end; ++k)
-        if (state_[k] == kTouching) visit(candidates_[k].slot);
-    });
   }
 
   /// After a neighbour-list build: the candidates, each with the record it
@@ -551,6 +551,7 @@ class Stepper {
     if (turned)
       std::sort(candidates_.begin(), candidates_.end(),
                 [](const Candidate& a, const Candidate& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    pair_candidates_ = candidates_.size();
     if constexpr (kUseWalls) {
       for (const auto& [i, w] : neighbors_.wall_pairs()) {
         const long j = -static_cast<long>(w) - 1;
@@ -558,10 +559,13 @@ class Stepper {
       }
     }
     book_.reserve(candidates_.size());
-    if (threads_ == 1) return;  // evaluate_serially needs no more
+    // each open record knows its candidate's slot, which it clears when it closes
+    for (Candidate& c : candidates_)
+      if (c.slot != Book::kNoRecord) book_.at(c.slot).owner = &c.slot;
     const std::size_t nc = candidates_.size();
-    state_.assign(nc, kApart);
-    if constexpr (kUseLedger) increments_.resize(static_cast<std::size_t>(threads_));
+    touched_pass_.assign(nc, -1);
+    if constexpr (kUseLedger) terms_.resize(nc);
+    if (threads_ == 1) return;  // evaluate_serially needs no more
     fresh_.resize(static_cast<std::size_t>(threads_));
     plan_ranges();
     index_shared();
@@ -636,7 +640,10 @@ class Stepper {
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
     const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
     const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
-    return {static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), slot, -1, r_eff, m_eff};
+    Candidate c{static_cast<std::uint32_t>(i), static_cast<std::int32_t>(j), slot, -1, r_eff, m_eff,
+                pi.radius, wall ? 0.0 : pj->radius, nullptr};
+    c.params = &parameters(c);
+    return c;
   }
 
   const PairParameters& parameters(const Candidate& c) const {
@@ -645,50 +652,10 @@ class Stepper {
                    : s_.parameters(mi, s_.particles[static_cast<std::size_t>(c.j)].material);
   }
 
-  /// The stages before the tangential model, for a touching contact whose
-  /// frame `p.frame` holds: arms, relative velocity, the normal slot, k_t and
-  /// gamma_t (reads the particles only).
-  DEMV_INLINE void prepare(const Candidate& c, Prepared& p) const {
-    const Particle& pi = s_.particles[c.i];
-    const bool wall = c.j < 0;
-    const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(c.j)];
-    const PairParameters& pp = parameters(c);
-    p.arms = contact_arms(p.frame, T::arms);
-    const Vec3 zero = Vec3::Zero();
-    p.cv = contact_velocity(p.frame, p.arms, v3(pi.v), v3(wall ? zero : pj->v), v3(kUseRotation ? pi.w : zero),
-                            v3((kUseRotation && !wall) ? pj->w : zero));
-    p.nr = pp.normal.evaluate(p.frame.overlap, c.r_eff, c.m_eff, p.cv.vn);
-    p.ts = model_.stiffness(pp.normal, p.nr, pp.tangential);
-  }
-
-  /// The tangential model on the contact's history, the outcome, and its
-  /// record settled (thread-safe: writes `rec`, `out`, `sample`).
-  DEMV_INLINE Increment finish(const Candidate& c, const Prepared& p, typename Book::Record& rec, bool update_history,
-                               Outcome& out, ContactSample* sample) {
-    const bool wall = c.j < 0;
-    const ContactFrame<double>& frame = p.frame;
-    const ContactArms<double>& arms = p.arms;
-    const ContactVelocity<double>& cv = p.cv;
-    const NormalResult<double>& nr = p.nr;
-    const TangentialStiffness<double>& ts = p.ts;
-    History<double, T::history_size> history(std::span<double, T::history_size>(rec.history));
-    const TangentialOutput<double> to =
-        model_.evaluate(history, tangential_input(frame.n, cv.vt, nr, ts, s_.dt, s_.mu, update_history));
-
-    out.force = eigen(nr.f_total * frame.n + to.force);
-    if constexpr (kUseRotation) {
-      const V3<double> tor = cross(frame.n, to.force);
-      out.torque_i = eigen(arms.torque_i * tor);
-      if (!wall) out.torque_j = eigen(arms.torque_j * tor);
-    }
-    const Increment inc = book_.settle(rec, frame, arms, nr, ts.kt, to, cv.vt, update_history);
-    if (sample) *sample = book_.sample(c.i, c.j, frame, nr, to);
-    return inc;
-  }
-
   Scene& s_;
   T model_;
   Book book_;
+  Lanes_ lanes_;
   NeighborList neighbors_;
   int threads_;
   std::vector<Candidate> candidates_;  // pairs by (i, j) in memory, i the smaller id; then (particle, wall) pairs
@@ -698,9 +665,11 @@ class Stepper {
   std::vector<Particle> view_;            // the particles in input order for the observer
   std::vector<Kick> kicks_;            // by particle
   std::vector<Batch> batches_;          // by thread: the touching contacts of its batch
-  std::vector<std::uint8_t> state_;     // by candidate, this pass
+  long pass_ = 0;                       // force passes so far
+  std::vector<long> touched_pass_;      // by candidate: the last pass in which it touched
+  std::vector<PassTerms> terms_;        // by candidate, this pass: its ledger terms (ledger only)
+  std::size_t pair_candidates_ = 0;     // candidates_[0, pair_candidates_) are pairs, the rest walls
   std::vector<Outcome> outcome_;        // by Candidate::outcome, this pass: the contacts of shared particles
-  std::vector<std::vector<Increment>> increments_;  // by range, in candidate order: this pass's ledger terms
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
   std::vector<std::size_t> range_start_;      // range r of the threaded pass: [start[r], start[r + 1])
   std::vector<int> owner_;                    // by particle: the range whose candidates alone touch it

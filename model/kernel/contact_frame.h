@@ -22,14 +22,16 @@ namespace demv {
 
 enum class ArmConvention { liggghts, lammps };
 
+// The lane structs have no default member initializers (a register is not zero-filled
+// before it is set); the functions that make them set every member.
 template <class L = double>
 struct ContactFrame {
-  V3<L> d{};         // x_i - x_j (plane: its normal projection)
-  L r{};             // |d|
-  V3<L> n{};         // unit normal, from j to i
-  L overlap{};       // delta
-  L radius_i{};
-  L radius_j{};      // 0 for a wall (no rotation of its own)
+  V3<L> d;            // x_i - x_j (plane: its normal projection)
+  L r;                // |d|
+  V3<L> n;            // unit normal, from j to i
+  L overlap;          // delta
+  L radius_i;
+  L radius_j;         // 0 for a wall (no rotation of its own)
   bool wall = false;  // the same for every lane: walls and pairs are evaluated apart
 };
 
@@ -63,8 +65,8 @@ DEMV_INLINE ContactFrame<L> sphere_plane_frame(const V3<L>& xi, const L& ri, con
 
 template <class L = double>
 struct ContactArms {
-  L velocity_i{}, velocity_j{};  // radii in the relative rotational velocity
-  L torque_i{}, torque_j{};      // lever arms of the tangential force
+  L velocity_i, velocity_j;  // radii in the relative rotational velocity
+  L torque_i, torque_j;      // lever arms of the tangential force
 };
 
 template <class L>
@@ -86,8 +88,8 @@ DEMV_INLINE ContactArms<L> contact_arms(const ContactFrame<L>& f, ArmConvention 
 
 template <class L = double>
 struct ContactVelocity {
-  L vn{};     // normal relative velocity (negative while approaching)
-  V3<L> vt{};  // tangential relative velocity at the contact point
+  L vn;     // normal relative velocity (negative while approaching)
+  V3<L> vt;  // tangential relative velocity at the contact point
 };
 
 /// v_c split into normal and tangential parts; w_j and v_j are zero for a wall.

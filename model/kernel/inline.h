@@ -10,3 +10,7 @@
 #pragma once
 
 #define DEMV_INLINE [[gnu::always_inline]] inline
+
+// DEMV_FLATTEN: a function of the contact loop into which everything it calls is inlined (the lane
+// registers stay in registers across the helpers, their generators and the laws).
+#define DEMV_FLATTEN [[gnu::flatten]]

@@ -110,6 +110,12 @@ DEMV_INLINE L lane_fabs(const L& v) {
   using stdx::fabs;
   return fabs(v);
 }
+template <class L>
+DEMV_INLINE L nearbyint_lanes(const L& v) {
+  using std::nearbyint;
+  using stdx::nearbyint;
+  return nearbyint(v);
+}
 /// std::max(a, b) with a scalar second operand (std::max(x, 0.0) and the like).
 template <class L>
 DEMV_INLINE L std_max(const L& a, double b) requires(!is_scalar_lane<L>) {

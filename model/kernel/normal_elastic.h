@@ -20,11 +20,11 @@ namespace demv {
 /// What an elastic law gives the damping and tangential slots.
 template <class L = double>
 struct ElasticState {
-  L a{};          // contact radius sqrt(R* delta)
-  L kn{};         // secant stiffness F_e / delta
-  L sn{};         // tangent stiffness dF_e / d delta
-  L f_elastic{};  // F_e
-  L potential{};  // energy held by the normal spring
+  L a;          // contact radius sqrt(R* delta)
+  L kn;         // secant stiffness F_e / delta
+  L sn;         // tangent stiffness dF_e / d delta
+  L f_elastic;  // F_e
+  L potential;  // energy held by the normal spring
 };
 
 struct HookeElastic {

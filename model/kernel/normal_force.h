@@ -41,9 +41,9 @@ inline constexpr auto kDampingModelNames = AlternativeNames<DampingLaw>::value;
 template <class L = double>
 struct NormalResult {
   ElasticState<L> elastic;  // a, k_n, S_n, F_e, U
-  L f_damping{};            // applied damping part: f_total - f_elastic (after the clamp)
-  L f_total{};              // applied normal force, along n
-  L gamma_n{};
+  L f_damping;              // applied damping part: f_total - f_elastic (after the clamp)
+  L f_total;                // applied normal force, along n
+  L gamma_n;
   // short names of the elastic state
   const L& a() const { return elastic.a; }
   const L& f_elastic() const { return elastic.f_elastic; }

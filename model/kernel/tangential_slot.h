@@ -95,7 +95,7 @@ struct TangentialOutput {
 /// stored back for the lanes in use after it.
 template <class L, std::size_t N>
 struct History {
-  std::array<L, N> v{};
+  std::array<L, N> v;  // the host fills every value
   DEMV_INLINE L get(std::size_t k) const { return v[k]; }
   DEMV_INLINE void set(std::size_t k, const L& x) { v[k] = x; }
   DEMV_INLINE V3<L> vec(std::size_t k) const { return {v[k], v[k + 1], v[k + 2]}; }

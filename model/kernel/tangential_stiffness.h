@@ -33,8 +33,8 @@ struct TangentialParameters {
 
 template <class L = double>
 struct TangentialStiffness {
-  L kt{};
-  L gamma_t{};
+  L kt;
+  L gamma_t;
 };
 
 /// gamma_t = r_t gamma_n for a model's k_t.

@@ -25,7 +25,9 @@ inline Vec3 zero_vec() { return Vec3::Zero(); }
 
 template <class L>
 struct V3 {
-  L x{}, y{}, z{};
+  // no default member initializers: a register of lanes is not zero-filled before it is set;
+  // `V3<L> v{}` (value-initialization) is the zero vector
+  L x, y, z;
   V3() = default;
   DEMV_INLINE V3(const L& a, const L& b, const L& c) : x(a), y(b), z(c) {}
   /// A vector of broadcast scalars (the same vector in every lane).

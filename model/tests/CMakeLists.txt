@@ -18,6 +18,7 @@ set(DEMV_UNIT_TESTS
   test_hostile_input
   test_properties
   test_determinism
+  test_lanes
 )
 
 foreach(t ${DEMV_UNIT_TESTS})
@@ -27,3 +28,5 @@ foreach(t ${DEMV_UNIT_TESTS})
   target_compile_definitions(${t} PRIVATE DEMV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DEMV_BIN="$<TARGET_FILE:demv>")
   gtest_discover_tests(${t} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endforeach()
+# the lane tests at the build's own width too (FixedLanes<W> for the others)
+target_compile_options(test_lanes PRIVATE ${DEMV_SIMD_FLAGS})
