@@ -345,7 +345,7 @@ def _gran_constants(case, p, where, r_eff, m_eff, overlaps, speed) -> GranConsta
         overlap = impact_overlap(kn, r_eff, m_eff, speed)
         how = f"no contact at the start: undamped impact at the rms speed {speed:.4g} m/s"
     gamman = gamma_n_for(case.restitution, kn, r_eff, m_eff, overlap, p.limit_force)
-    return GranConstants(where, kn, p.kt_factor * 8.0 * p.shear_eff, gamman, damping_ratio(p) * gamman,
+    return GranConstants(where, kn, p.kt_over_kn * 8.0 * p.shear_eff, gamman, damping_ratio(p) * gamman,
                          float(case.friction), 1, bool(p.limit_force), overlap, how, r_eff, m_eff)
 
 

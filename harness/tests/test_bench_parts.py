@@ -239,7 +239,7 @@ def bed_case(limit_force=False, second_material=False):
     lnb = math.log(0.9)
     beta = lnb / math.sqrt(lnb * lnb + math.pi * math.pi)
     pp = PairParameters(normal="hertz", damping="liggghts", kn=0.0, youngs_eff=E_STAR, shear_eff=G_STAR, beta=beta,
-                        damping_coefficient=0.0, kt_factor=1.0, tangential_damping_ratio=None,
+                        damping_coefficient=0.0, kt_over_kn=1.0, tangential_damping_ratio=None,
                         limit_force=limit_force)
     z = R - 0.5e-6
     pos = [(2e-3, 2e-3, z), (2e-3 + 2 * R - 1.0e-6, 2e-3, z), (0.5e-3, 6e-3, 5e-3),
