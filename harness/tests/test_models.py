@@ -5,41 +5,91 @@ from unittest import mock
 from harness.core import models
 from harness.core.errors import HarnessError
 
-FIXTURE = """[
- {"name": "proposed", "description": "incremental elastic force", "history_size": 3,
-  "friction_limit": "mu max(F_n, 0)", "coulomb_check": "elastic", "arms": "liggghts", "offered_by": {}},
- {"name": "liggghts_history", "description": "LIGGGHTS tangential history", "history_size": 3,
-  "friction_limit": "mu |F_n|", "coulomb_check": "elastic", "arms": "liggghts",
-  "offered_by": {"liggghts": ["hertz", "hooke"]}},
- {"name": "lammps_mindlin", "description": "LAMMPS mindlin", "history_size": 3,
-  "friction_limit": "mu |F_n|", "coulomb_check": "total", "arms": "lammps",
-  "offered_by": {"lammps": ["hertz"], "liggghts": []}},
- {"name": "none", "description": "no tangential force", "history_size": 0, "history": "none",
-  "friction_limit": "none", "coulomb_check": "none", "arms": "liggghts",
-  "offered_by": {"lammps": ["hertz", "hooke"]}}
-]
-"""
+
+def entry(name, history_size=3, layout=None, friction_limit="mu |F_n|", coulomb_check="elastic", checks=(),
+          arms="liggghts", closes=False, fields=("friction", "kt_over_kn", "tangential_damping_ratio"),
+          offered_by=None, keywords=None, plugin_laws=("hertz", "hooke"), description="", history="", **extra):
+    """One registry entry as `demv models --json` prints it."""
+    layout = [{"name": "s", "kind": "shear_displacement", "size": 3}] if layout is None else layout
+    e = {"name": name, "description": description or name, "history_size": history_size, "history": history,
+         "history_layout": layout, "friction_limit": friction_limit, "coulomb_check": coulomb_check,
+         "coulomb_checks": list(checks), "arms": arms, "closes_ledger": closes, "fields": list(fields),
+         "offered_by": offered_by or {}, "keywords": keywords or {},
+         "plugin": {"keyword": f"demv/{name}", "normal_laws": list(plugin_laws)}}
+    e.update(extra)
+    return e
+
+
+def fixture(*entries):
+    import json
+    return json.dumps(list(entries))
+
+
+FIXTURE = fixture(
+    entry("proposed", layout=[{"name": "F_e", "kind": "elastic_force", "size": 3}], friction_limit="mu max(F_n, 0)",
+          checks=("elastic", "total"), closes=True, fields=("friction", "kt_over_kn", "tangential_damping_ratio",
+                                                            "coulomb_check"),
+          offered_by={"liggghts": ["hertz", "hooke"]}, keywords={"liggghts": "proposed"}),
+    entry("liggghts_history", offered_by={"liggghts": ["hertz", "hooke"]}, keywords={"liggghts": "history"}),
+    entry("lammps_mindlin_rescale", history_size=4,
+          layout=[{"name": "h", "kind": "shear_displacement", "size": 3},
+                  {"name": "a_old", "kind": "contact_radius", "size": 1}],
+          coulomb_check="total", arms="lammps", offered_by={"lammps": ["hertz"], "liggghts": []},
+          keywords={"lammps": "mindlin_rescale"}, plugin_laws=("hertz",)),
+    entry("none", history_size=0, layout=[], friction_limit="none", coulomb_check="none", closes=True, fields=(),
+          offered_by={"lammps": ["hertz", "hooke"]}, keywords={"lammps": "linear_nohistory"}, history="none"),
+)
 
 
 class Parse(unittest.TestCase):
     def test_fields_and_order(self):
         ms = models.parse(FIXTURE)
-        self.assertEqual([m.name for m in ms], ["proposed", "liggghts_history", "lammps_mindlin", "none"])
+        self.assertEqual([m.name for m in ms], ["proposed", "liggghts_history", "lammps_mindlin_rescale", "none"])
+        self.assertEqual([m.index for m in ms], [0, 1, 2, 3])
         m = ms[1]
         self.assertEqual((m.history_size, m.friction_limit, m.coulomb_check, m.arms),
                          (3, "mu |F_n|", "elastic", "liggghts"))
         self.assertEqual(m.offered_by, {"liggghts": ("hertz", "hooke")})
 
+    def test_new_keys(self):
+        proposed, history, rescale, none = models.parse(FIXTURE)
+        self.assertEqual(rescale.history_layout, (models.HistoryEntry("h", "shear_displacement", 3),
+                                                  models.HistoryEntry("a_old", "contact_radius", 1)))
+        self.assertEqual(rescale.history_offset("contact_radius"), 3)
+        self.assertIsNone(rescale.history_offset("elastic_force"))
+        self.assertEqual(proposed.coulomb_checks, ("elastic", "total"))
+        self.assertTrue(proposed.coulomb_switch)
+        self.assertFalse(history.coulomb_switch)
+        self.assertTrue(proposed.closes_ledger)
+        self.assertFalse(history.closes_ledger)
+        self.assertTrue(proposed.reads("coulomb_check"))
+        self.assertFalse(history.reads("coulomb_check"))
+        self.assertFalse(none.reads("friction"))
+        self.assertEqual(history.keyword("liggghts"), "history")
+        self.assertEqual(rescale.keyword("lammps"), "mindlin_rescale")
+        self.assertIsNone(rescale.keyword("liggghts"))
+        self.assertEqual((rescale.plugin_keyword, rescale.plugin_laws), ("demv/lammps_mindlin_rescale", ("hertz",)))
+
+    def test_coulomb_check_of_a_run(self):
+        proposed, history, rescale, _ = models.parse(FIXTURE)
+        self.assertEqual(proposed.coulomb_check_for("total"), "total")
+        self.assertEqual(proposed.coulomb_check_for(None), "elastic")
+        self.assertEqual(history.coulomb_check_for("total"), "elastic")  # fixed: the model's own
+        self.assertEqual(rescale.coulomb_check_for("elastic"), "total")
+
     def test_offers(self):
         proposed, history, mindlin, none = models.parse(FIXTURE)
-        self.assertTrue(proposed.native_only)
+        self.assertFalse(proposed.native_only)
         self.assertFalse(history.native_only)
         self.assertTrue(proposed.offered("native", "hooke"))
         self.assertTrue(history.offered("liggghts", "hooke"))
         self.assertFalse(history.offered("lammps"))
         self.assertTrue(mindlin.offered("lammps", "hertz"))
         self.assertFalse(mindlin.offered("lammps", "hooke"))
-        self.assertFalse(mindlin.offered("liggghts"))  # an empty list: not offered
+        self.assertFalse(mindlin.offered("liggghts"))  # an empty list: not offered (the plugin is counted apart)
+        self.assertTrue(mindlin.plugin_offers("hertz"))
+        self.assertFalse(mindlin.plugin_offers("hooke"))
+        self.assertTrue(mindlin.plugin_offers(mock.Mock(normal="hertz")))
         self.assertTrue(mindlin.tangential_force)
         self.assertFalse(none.tangential_force)
 
@@ -52,14 +102,27 @@ class Parse(unittest.TestCase):
             models.parse('[{"name": "x", "description": "", "history_size": 0, "friction_limit": "none", '
                          '"coulomb_check": "none", "arms": "liggghts"}]')
 
+    def test_an_older_build_is_told_to_rebuild(self):
+        old = entry("x")
+        for key in ("history_layout", "keywords", "plugin", "closes_ledger"):
+            del old[key]
+        with self.assertRaisesRegex(HarnessError, "history_layout.*keywords.*plugin.*rebuild"):
+            models.parse(fixture(old))
 
-REQUIRES = """[
- {"name": "lammps_linear_history", "description": "LAMMPS linear_history", "history_size": 3,
-  "friction_limit": "mu |F_n|", "coulomb_check": "total", "arms": "lammps",
-  "offered_by": {"lammps": ["hooke", "hertz"]},
-  "requires": {"lammps": {"hooke": [], "hertz": ["kt", "tangential_damping_ratio"]}}}
-]
-"""
+    def test_layout_must_hold_history_size(self):
+        with self.assertRaisesRegex(HarnessError, "holds 3 values, its history_size is 4"):
+            models.parse(fixture(entry("x", history_size=4)))
+
+    def test_plugin_keyword_is_checked(self):
+        bad = entry("x")
+        bad["plugin"]["keyword"] = "other/x"
+        with self.assertRaisesRegex(HarnessError, "plugin keyword"):
+            models.parse(fixture(bad))
+
+
+REQUIRES = fixture(entry("lammps_linear_history", coulomb_check="total", arms="lammps",
+                         offered_by={"lammps": ["hooke", "hertz"]}, keywords={"lammps": "linear_history"},
+                         requires={"lammps": {"hooke": [], "hertz": ["kt", "tangential_damping_ratio"]}}))
 
 
 class Requires(unittest.TestCase):
@@ -89,6 +152,28 @@ class Requires(unittest.TestCase):
             models._registry = saved
 
 
+class RunNames(unittest.TestCase):
+    """CODE:MODEL and liggghts:demv/MODEL, read without the registry."""
+
+    def test_spellings(self):
+        n = models.parse_run_name("liggghts:liggghts_history")
+        self.assertEqual((n.code, n.model, n.plugin, n.label, n.dirname),
+                         ("liggghts", "liggghts_history", False, "liggghts:liggghts_history",
+                          "liggghts__liggghts_history"))
+        n = models.parse_run_name("liggghts:demv/liggghts_history")
+        self.assertEqual((n.code, n.model, n.plugin, n.label, n.dirname),
+                         ("liggghts", "liggghts_history", True, "liggghts:demv/liggghts_history",
+                          "liggghts__demv_liggghts_history"))
+
+    def test_bad_spellings(self):
+        with self.assertRaisesRegex(HarnessError, "liggghts plugin"):
+            models.parse_run_name("lammps:demv/lammps_mindlin")
+        with self.assertRaisesRegex(HarnessError, "no '/'"):
+            models.parse_run_name("lammps:mindlin/force")
+        with self.assertRaisesRegex(HarnessError, "CODE:MODEL"):
+            models.parse_run_name("proposed")
+
+
 class Registry(unittest.TestCase):
     def setUp(self):
         self.saved = models._registry
@@ -99,23 +184,39 @@ class Registry(unittest.TestCase):
 
     def test_read_once_per_process(self):
         with mock.patch("harness.core.demv.call", return_value=FIXTURE) as call:
-            self.assertEqual(models.names(), ["proposed", "liggghts_history", "lammps_mindlin", "none"])
+            self.assertEqual(models.names(), ["proposed", "liggghts_history", "lammps_mindlin_rescale", "none"])
             self.assertEqual(models.offered("lammps", "hooke"), ["none"])
-            self.assertEqual(models.offered("liggghts", "hertz"), ["liggghts_history"])
+            self.assertEqual(models.offered("liggghts", "hertz"), ["proposed", "liggghts_history"])
             self.assertEqual(models.offered("native", "hertz"), models.names())
+            self.assertEqual(models.plugin_models("hooke"), ["proposed", "liggghts_history", "none"])
             self.assertEqual(models.model("none").friction_limit, "none")
+            self.assertEqual(models.model_of_label("liggghts:demv/none").name, "none")
         call.assert_called_once()
         self.assertEqual(call.call_args[0][0], ["models", "--json"])
 
     def test_why_a_code_does_not_run_a_model(self):
         with mock.patch("harness.core.demv.call", return_value=FIXTURE):
-            self.assertIsNone(models.offer_problem("lammps", "lammps_mindlin", "hertz"))
+            self.assertIsNone(models.offer_problem("lammps", "lammps_mindlin_rescale", "hertz"))
             self.assertIsNone(models.offer_problem("native", "proposed", "hooke"))
             self.assertEqual(models.offer_problem("lammps", "proposed", "hertz"), "lammps does not offer proposed")
-            self.assertIn("only with normal: hertz", models.offer_problem("lammps", "lammps_mindlin", "hooke"))
+            self.assertIn("only with normal: hertz", models.offer_problem("lammps", "lammps_mindlin_rescale", "hooke"))
             self.assertIn("no model", models.offer_problem("native", "unknown", "hooke"))
             with self.assertRaisesRegex(HarnessError, "unknown tangential model"):
                 models.model("unknown")
+
+
+class TheBuiltRegistry(unittest.TestCase):
+    """The registry of this build: every entry parses, and every word the harness reads is there."""
+
+    def test_every_model_describes_itself(self):
+        ms = models.models()
+        self.assertTrue(ms)
+        for m in ms:
+            self.assertEqual(sum(e.size for e in m.history_layout), m.history_size, m.name)
+            self.assertEqual(m.plugin_keyword, models.PLUGIN_PREFIX + m.name)
+            for code in m.offered_by:
+                if m.offered_by[code]:
+                    self.assertTrue(m.keyword(code), f"{m.name}: offered by {code} without a keyword")
 
 
 if __name__ == "__main__":
