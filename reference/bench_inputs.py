@@ -12,7 +12,7 @@ from a data file (`read_data`), dump nothing during the run and sample the physi
           atom-style variable summed over the atoms; the radius is the bed's one);
   after the run (outside the loop time)  `write_dump ... final.dump`: id x y z of every atom.
 
-The contact parameters are the ones of the verification runs (parameter_mapping.py: LIGGGHTS `model
+The contact parameters are the ones of the verification runs (liggghts_mapping.py, lammps_mapping.py: LIGGGHTS `model
 hertz tangential history`; LAMMPS `hertz/material ... damping tsuji ... tangential mindlin`, constants
 chosen to match LIGGGHTS' damping); the neighbour settings are those of the native run: bins with the
 case's skin (neighbor.skin or 0.1 x the largest diameter), rebuilt when a particle has moved half of it.
@@ -21,7 +21,7 @@ in the lower part of a tall box).
 
 LAMMPS' specialised `pair_style gran/hertz/history` (bench model lammps_gran_hertz_history; `lammps_gran_
 hertz_history` below) is a peer for speed, not a verification mapping: it has no native replica and its
-damping cannot be LIGGGHTS', so its constants are chosen here (parameter_mapping.py keeps the exact
+damping cannot be LIGGGHTS', so its constants are chosen here (liggghts_mapping.py and lammps_mapping.py keep the exact
 mappings) and its physics is judged by the bench's physics columns. What LAMMPS 29Sep2021 computes
 (src/GRANULAR/pair_gran_hertz_history.cpp and fix_wall_gran.cpp `hertz_history`; doc/src/pair_gran.rst
 and fix_wall_gran.rst), with a = sqrt(R* delta), R* = R_i R_j / (R_i + R_j) for a pair and R (the
@@ -34,7 +34,7 @@ sphere's radius) for a flat wall, m* = m_i m_j / (m_i + m_j) for a pair and m_i 
 
 Kn, Kt in pressure units (divided by nktv2p = 1 in `units si`), gamma_n, gamma_t in 1/(s m); dampflag 1
 keeps the tangential damping; `limit_damping` (pair and wall fix) sets F_n to 0 where it would pull.
-Against the case's Hertz law with LIGGGHTS damping (parameter_mapping.py: k_n = 4/3 E* a, k_t = 8 G* a,
+Against the case's Hertz law with LIGGGHTS damping (liggghts_mapping.py: k_n = 4/3 E* a, k_t = 8 G* a,
 gamma_n = -2 sqrt(5/6) beta sqrt(2 E* a m*), gamma_t = r_t gamma_n):
 
   Kn = 4/3 E*                exact: the same Hertz force (pair_gran.rst: Kn = 4G/(3(1-nu)) = 4/3 E* for
@@ -62,7 +62,7 @@ gamma_n = -2 sqrt(5/6) beta sqrt(2 E* a m*), gamma_t = r_t gamma_n):
                              collapse_10k) the largest overlap of an undamped Hertz impact at the root
                              mean square of the spheres' speeds, (15 m* v^2 / (16 E* sqrt(R*)))^(2/5)
   gamma_t = r_t gamma_n      the case's ratio r_t = gamma_t / gamma_n (tangential_damping_ratio or
-                             sqrt(kappa 8 G* / (2 E*)), as parameter_mapping.py), so the tangential
+                             sqrt(kappa 8 G* / (2 E*)), as reference/mapping.py), so the tangential
                              damping is as approximate as the normal one
 
 gran/hertz/history has one set of constants for every pair: the bed must have one particle material and
@@ -80,7 +80,10 @@ from harness.core.errors import HarnessError
 
 from . import liggghts_input
 from .input_common import axis_plane, gravity_magnitude
-from .parameter_mapping import _ratio as damping_ratio, lammps_mapping, liggghts_mapping, num
+from .exact_inputs import num
+from .lammps_mapping import lammps_mapping
+from .liggghts_mapping import liggghts_mapping
+from .mapping import tangential_damping_ratio as damping_ratio
 
 DATA_FILE = "bed.data"
 INPUT_FILE = "in.bench"
@@ -189,7 +192,7 @@ def liggghts(case, steps: int, thermo_every: int, ledger: bool = False) -> Tuple
     nt = len(mapping.types)
     boundary = boundary_of(case)
     pairs = [(k, v) for k, v in mapping.settings if k != "energy_ledger"]
-    if mapping.tangential == "proposed":
+    if mapping.plugin:
         pairs.append(("energy_ledger", "on" if ledger else "off"))
     settings = " ".join(f"{k} {v}" for k, v in pairs)
     model = f"model {mapping.model} tangential {mapping.tangential}"

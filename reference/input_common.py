@@ -8,7 +8,7 @@ from typing import Callable, List
 
 from harness.core.errors import HarnessError
 
-from .parameter_mapping import num
+from .exact_inputs import num
 
 ATOMS_DUMP = "atoms.dump"
 PAIRS_DUMP = "pairs.dump"

@@ -1,4 +1,4 @@
-"""The LAMMPS 29Sep2021 input script of a case (parameters from parameter_mapping.py).
+"""The LAMMPS 29Sep2021 input script of a case (parameters from lammps_mapping.py).
 
 Dumped every step whatever output.every says (the ledger needs every step):
   atoms.dump  id x v omega f torque, plus per wall fix wK_M (wall K, particles of
@@ -15,7 +15,7 @@ per-atom forces and torques instead (the replay recovers each contact from them:
 """
 from .input_common import PAIRS_DUMP, TRAJECTORY_COLUMNS, Dialect, axis_plane, command
 from .input_common import script as skeleton
-from .parameter_mapping import num
+from .exact_inputs import num
 
 PAIR_COLUMNS = ["index", "id1", "id2", "dist", "delx", "dely", "delz"]
 
@@ -32,7 +32,7 @@ def atom_columns(case, mapping):
 
 
 def script(case, mapping) -> str:
-    contact = ["# contact parameters (parameter_mapping.py); every type pair explicitly (init_one does not copy "
+    contact = ["# contact parameters (lammps_mapping.py); every type pair explicitly (init_one does not copy "
                "the models)", command("pair_style", "granular")]
     contact += [command("pair_coeff", f"{a} {b} {text}") for (a, b), text in sorted(mapping.pair_coeffs.items())]
     walls = []

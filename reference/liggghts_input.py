@@ -1,4 +1,4 @@
-"""The LIGGGHTS 3.8.0 input script of a case (parameters from parameter_mapping.py).
+"""The LIGGGHTS 3.8.0 input script of a case (parameters from liggghts_mapping.py).
 
 Dumped every step whatever output.every says (the ledger needs every step):
   atoms.dump  id x v omega f torque, plus per wall fix wK: f_force_wK[1..3]
@@ -10,7 +10,7 @@ Dumped every step whatever output.every says (the ledger needs every step):
 """
 from .input_common import PAIRS_DUMP, TRAJECTORY_COLUMNS, Dialect, axis_plane, command
 from .input_common import script as skeleton
-from .parameter_mapping import num
+from .exact_inputs import num
 
 PAIR_COLUMNS = ["id1", "id2", "periodic", "shear1", "shear2", "shear3", "delta"]
 # values of a pair's contact history: `tangential history` shear (3); `tangential proposed` with
@@ -48,7 +48,7 @@ def script(case, mapping) -> str:
     nt = len(mapping.types)
     settings = " ".join(f"{k} {v}" for k, v in mapping.settings)
     model = f"model {mapping.model} tangential {mapping.tangential}"
-    contact = ["# materials and contact parameters (parameter_mapping.py)"] + material_fixes(mapping)
+    contact = ["# materials and contact parameters (liggghts_mapping.py)"] + material_fixes(mapping)
     contact += [f"pair_style gran {model} {settings}", "pair_coeff * *"]
     walls = ["# walls: primitive planes, the force of the step stored per atom (store_force)"] if case.walls else []
     for w in case.walls:

@@ -1,7 +1,7 @@
 """`harness run CASE.yaml --code liggghts|lammps [--set ...] --out DIR`.
 
 1. reads the case through `demv resolve` (harness.core.resolved_case),
-2. maps its physics to the code's input (parameter_mapping.py) and writes the
+2. maps its physics to the code's input (liggghts_mapping.py, lammps_mapping.py) and writes the
    script (liggghts_input.py / lammps_input.py),
 3. runs the Debian binary serially in a temporary directory (code_runner.py),
 4. reads its dumps (dumps.py) into a steps file: what the code did at every
@@ -30,7 +30,7 @@ import numpy as np
 from harness.core import demv, resolved_case
 from harness.core.errors import HarnessError
 
-from . import code_runner, lammps_input, liggghts_input, parameter_mapping
+from . import code_runner, lammps_input, lammps_mapping, liggghts_input, liggghts_mapping
 from .dumps import DumpError, per_atom_arrays, read_dump
 from .input_common import ATOMS_DUMP, PAIRS_DUMP, TRAJECTORY_COLUMNS
 
@@ -125,15 +125,15 @@ def run(case_path, code, overrides, out_dir, quiet=False):
     """Runs the case with `code` into out_dir; returns 0, raises HarnessError. quiet: no summary lines."""
     case = resolved_case.resolve(case_path, overrides)
     if code == "liggghts":
-        mapping = parameter_mapping.liggghts_mapping(case)
+        mapping = liggghts_mapping.liggghts_mapping(case)
         script = liggghts_input.script(case, mapping)
     elif code == "lammps":
-        mapping = parameter_mapping.lammps_mapping(case)
+        mapping = lammps_mapping.lammps_mapping(case)
         script = lammps_input.script(case, mapping)
     else:
         raise HarnessError(f"unknown reference code '{code}' (valid: liggghts, lammps)")
     code_runner.find_binary(code)
-    preload = code_runner.plugin_path() if code == "liggghts" and mapping.tangential == "proposed" else None
+    preload = code_runner.plugin_path() if code == "liggghts" and mapping.plugin else None
     work = Path(tempfile.mkdtemp(prefix=f"demv-{code}-{case.name}-"))
     keep = bool(os.environ.get("DEMV_KEEP_REFERENCE_RUN"))
     try:

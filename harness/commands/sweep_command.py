@@ -64,7 +64,7 @@ from harness.commands.study import Study, add_parser, time_sets
 from harness.core import atomic, paths, resolved_case
 from harness.core.errors import HarnessError
 from harness.core.runs import RunFormatError
-from reference import code_runner, lammps_input, liggghts_input, parameter_mapping
+from reference import code_runner, lammps_input, lammps_mapping, liggghts_input, liggghts_mapping
 
 DEFAULT_POINTS = 10
 DEFAULT_REPEATS = 3
@@ -126,9 +126,12 @@ def time_reference(code, case_path, sets, repeats, tmp):
     adapters' input without dumps."""
     case = resolved_case.resolve(case_path, list(sets))
     if code == "liggghts":
-        script = liggghts_input.script(case, parameter_mapping.liggghts_mapping(case))
+        mapping = liggghts_mapping.liggghts_mapping(case)
+        script = liggghts_input.script(case, mapping)
     else:
-        script = lammps_input.script(case, parameter_mapping.lammps_mapping(case))
+        mapping = lammps_mapping.lammps_mapping(case)
+        script = lammps_input.script(case, mapping)
+    preload = code_runner.plugin_path() if getattr(mapping, "plugin", False) else None  # the plugin's models
     script = _strip_dumps(script)
     zero = _zero_steps(script)
     out = []
@@ -137,7 +140,7 @@ def time_reference(code, case_path, sets, repeats, tmp):
         for _ in range(repeats):
             work = Path(tempfile.mkdtemp(prefix=f"demv-sweep-{code}-", dir=tmp))
             c0 = _rusage_cpu()
-            r = code_runner.run_code(code, text, work)
+            r = code_runner.run_code(code, text, work, preload)
             cpu = _rusage_cpu() - c0
             best_w, best_c = min(best_w, r.wall_seconds), min(best_c, cpu)
             best_loop = min(best_loop, _loop_time(work / code_runner.LOG_FILE))

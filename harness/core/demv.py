@@ -49,7 +49,7 @@ def normal_law(pair, queries):
     LawResults (kt and gamma_t are the Mindlin-type stiffness of tangential_stiffness.h)."""
     body = {"pair": _pair_object(pair), "queries": [[float(q) for q in query] for query in queries]}
     out = call_with_input(["law"], json.dumps(body), what="the normal law")
-    return [LawResult(r) for r in json.loads(out)]
+    return [LawResult(r) for r in json.loads(out, parse_int=float)]  # "-0" is -0.0
 
 
 def effective(items):
@@ -59,7 +59,7 @@ def effective(items):
     if not items:
         return []
     out = call_with_input(["law"], json.dumps({"effective": items}), what="R* and m* (demv law)")
-    return [(r["r_eff"], r["m_eff"]) for r in json.loads(out)["effective"]]
+    return [(r["r_eff"], r["m_eff"]) for r in json.loads(out, parse_int=float)["effective"]]
 
 
 def friction_limit(model, mu, fn):
@@ -70,4 +70,4 @@ def friction_limit(model, mu, fn):
         return []
     body = {"friction_limit": {"model": model, "mu": float(mu), "fn": fn}}
     out = call_with_input(["law"], json.dumps(body), what="the friction limit (demv law)")
-    return json.loads(out)["friction_limit"]
+    return json.loads(out, parse_int=float)["friction_limit"]

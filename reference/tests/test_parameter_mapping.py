@@ -1,4 +1,4 @@
-"""The case -> code input mapping (reference/parameter_mapping.py) against
+"""The case -> code input mapping (reference/exact_inputs.py, liggghts_mapping.py, lammps_mapping.py) against
 numbers computed by hand from the formulas in reference/README.md."""
 import math
 import unittest
@@ -6,7 +6,8 @@ import unittest
 from harness.core import paths
 from harness.core.resolved_case import resolve
 from reference import liggghts_input
-from reference import parameter_mapping as pm
+from reference import exact_inputs as ex
+from reference import lammps_mapping, liggghts_mapping
 
 GLASS_E, GLASS_NU = 7.0e10, 0.25
 
@@ -18,37 +19,37 @@ def beta(e):
 class TsujiInput(unittest.TestCase):
     def test_polynomial(self):
         # alpha(1) = sum of the coefficients
-        self.assertAlmostEqual(pm.lammps_pair_tsuji_alpha(1.0),
+        self.assertAlmostEqual(ex.lammps_pair_tsuji_alpha(1.0),
                                1.2728 - 4.2783 + 11.087 - 22.348 + 27.467 - 18.022 + 4.8218, places=13)
-        self.assertAlmostEqual(pm.lammps_pair_tsuji_alpha(0.0), 1.2728, places=15)
+        self.assertAlmostEqual(ex.lammps_pair_tsuji_alpha(0.0), 1.2728, places=15)
 
     def test_hertz_restitution_0_9(self):
         # alpha(e') = sqrt(5) |beta(0.9)| = 0.0749486...; the reference notes found e' = 0.86212215106833523
         target = math.sqrt(5.0) * abs(beta(0.9))
         self.assertAlmostEqual(target, 0.074950, places=6)
-        e_prime = pm.tsuji_input_for(target)
+        e_prime = ex.tsuji_input_for(target)
         self.assertAlmostEqual(e_prime, 0.86212215106833523, places=14)
-        self.assertAlmostEqual(pm.lammps_pair_tsuji_alpha(e_prime), target, places=15)
+        self.assertAlmostEqual(ex.lammps_pair_tsuji_alpha(e_prime), target, places=15)
 
     def test_out_of_range_is_refused(self):
         with self.assertRaises(Exception):
-            pm.tsuji_input_for(-1.0)  # below the polynomial's minimum, -0.0324
+            ex.tsuji_input_for(-1.0)  # below the polynomial's minimum, -0.0324
 
 
 class LammpsMaterials(unittest.TestCase):
     def test_mixing_of_one_material(self):
         # E* = E / (2 (1 - nu^2)) = 7e10 / 1.875
-        self.assertAlmostEqual(pm.lammps_mix_e(GLASS_E, GLASS_NU, GLASS_E, GLASS_NU) / (7.0e10 / 1.875), 1.0,
+        self.assertAlmostEqual(ex.lammps_mix_e(GLASS_E, GLASS_NU, GLASS_E, GLASS_NU) / (7.0e10 / 1.875), 1.0,
                                places=15)
 
     def test_wall_coefficient_uses_one_minus_nu(self):
         # fix wall/gran: E/(2(1-nu)) * 1.333333333333333
-        self.assertEqual(pm.lammps_wall_kn_coefficient(GLASS_E, GLASS_NU), 7.0e10 / 1.5 * 1.333333333333333)
+        self.assertEqual(ex.lammps_wall_kn_coefficient(GLASS_E, GLASS_NU), 7.0e10 / 1.5 * 1.333333333333333)
 
     def test_wall_material_gives_four_thirds_e_star(self):
         target = 4.0 / 3.0 * 7.0e10 / 1.875
-        e, nu, _ = pm.lammps_wall_material(target)
-        self.assertEqual(pm.lammps_wall_kn_coefficient(e, nu), target)
+        e, nu, _ = ex.lammps_wall_material(target)
+        self.assertEqual(ex.lammps_wall_kn_coefficient(e, nu), target)
         self.assertAlmostEqual(e / 7.4666666666666672e10, 1.0, places=12)
 
 
@@ -60,7 +61,7 @@ class CaseMappings(unittest.TestCase):
 
     def test_lammps_hertz_mindlin(self):
         case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=lammps_mindlin"])
-        text = pm.lammps_mapping(case).pair_coeffs[(1, 1)]
+        text = lammps_mapping.lammps_mapping(case).pair_coeffs[(1, 1)]
         g_star = GLASS_E / (4.0 * (2.0 - GLASS_NU) * (1.0 + GLASS_NU))  # 8e9
         e_star = GLASS_E / (2.0 * (1.0 - GLASS_NU ** 2))
         xgammat = math.sqrt(8.0 * g_star / (2.0 * e_star))              # sqrt(2 (1 - nu) / (2 - nu)) = 0.9258...
@@ -78,17 +79,17 @@ class CaseMappings(unittest.TestCase):
 
     def test_lammps_hooke_linear_history(self):
         case = resolve(paths.CASES / "oblique_binary_45_hooke.yaml", ["contact.tangential=lammps_linear_history"])
-        words = pm.lammps_mapping(case).pair_coeffs[(1, 1)].split()
+        words = lammps_mapping.lammps_mapping(case).pair_coeffs[(1, 1)].split()
         self.assertEqual(words[:2], ["hooke", "100000.0"])
         # alpha(e') = 2 |beta(0.9)|
-        self.assertAlmostEqual(pm.lammps_pair_tsuji_alpha(float(words[2])), 2.0 * abs(beta(0.9)), places=14)
+        self.assertAlmostEqual(ex.lammps_pair_tsuji_alpha(float(words[2])), 2.0 * abs(beta(0.9)), places=14)
         i = words.index("linear_history")
         self.assertAlmostEqual(float(words[i + 1]), 1.0e5 * 2.0 / 7.0, places=8)   # kt = kappa kn
         self.assertAlmostEqual(float(words[i + 2]), math.sqrt(2.0 / 7.0), places=14)  # xgammat = sqrt(kappa)
 
     def test_liggghts_hooke_stiffness_damping(self):
         case = resolve(paths.CASES / "oblique_binary_45_hooke.yaml", ["contact.tangential=liggghts_history"])
-        m = pm.liggghts_mapping(case)
+        m = liggghts_mapping.liggghts_mapping(case)
         self.assertEqual(m.model, "hooke/stiffness")
         mass = 4.0 / 3.0 * math.pi * 1e-9 * 2500.0
         m_eff = 0.5 * mass
@@ -100,14 +101,14 @@ class CaseMappings(unittest.TestCase):
     def test_liggghts_refuses_other_models(self):
         case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=incremental_rescale"])
         with self.assertRaisesRegex(Exception, "liggghts_history"):
-            pm.liggghts_mapping(case)
+            liggghts_mapping.liggghts_mapping(case)
 
     def test_liggghts_proposed_is_the_plugin(self):
         """`tangential proposed` (model/liggghts) with the case's Coulomb check and the ledger on."""
         for check, flag in (("elastic", "off"), ("total", "on")):
             case = resolve(paths.CASES / "oblique_binary_45.yaml",
                            ["contact.tangential=proposed", f"contact.coulomb_check={check}"])
-            m = pm.liggghts_mapping(case)
+            m = liggghts_mapping.liggghts_mapping(case)
             self.assertEqual(m.tangential, "proposed")
             self.assertIn(("coulomb_check_total", flag), m.settings)
             self.assertIn(("energy_ledger", "on"), m.settings)
