@@ -85,8 +85,8 @@ struct StepsHeader {
 
 inline StepsHeader read_header(StepsReader& r, const Case& c, ReferenceCode code) {
   r.expect("demv-steps", 1);
-  const std::string_view version = r.token(1);
-  if (version != "1" && version != "2") r.fail("unknown steps-file version '" + std::string(version) + "' (valid: 1, 2)");
+  const std::string version(r.token(1));  // a copy: the tokens are views of the current line
+  if (version != "1" && version != "2") r.fail("unknown steps-file version '" + version + "' (valid: 1, 2)");
   r.expect("code", 1);
   const std::string_view name = r.token(1);
   const std::string_view want = code == ReferenceCode::liggghts ? "liggghts" : "lammps";

@@ -110,7 +110,9 @@ class Replayer {
  public:
   Replayer(Scene& scene, const T& model, ReferenceCode code)
       : s_(scene), model_(model), code_(code), book_(scene),
-        arms_(code == ReferenceCode::liggghts ? ArmConvention::liggghts : ArmConvention::lammps) {}
+        // LIGGGHTS: the model's own arms (`tangential history`: LIGGGHTS' R - delta/2; the plugin computes v_t
+        // and the torques with the model's convention, model/liggghts/tangential_model_demv.h); LAMMPS: its own
+        arms_(code == ReferenceCode::liggghts ? T::arms : ArmConvention::lammps) {}
 
   /// Replays step k (0 = the set-up evaluation) and publishes it.
   void step(long k, const ReplayStep& d, StepObserver& observer) {
