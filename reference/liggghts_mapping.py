@@ -51,7 +51,7 @@ from harness.core.errors import HarnessError
 from harness.core.resolved_case import RIGID
 
 from .exact_inputs import num
-from .mapping import MappingNote, check_offered, tangential_damping_ratio
+from .mapping import MappingNote, check_offered, refuse_domain, tangential_damping_ratio
 
 #: LIGGGHTS has no rigid plane: a rigid wall's atom type gets this factor times the largest E of the case (nu = 0)
 RIGID_WALL_YOUNGS_FACTOR = 1.0e20
@@ -90,12 +90,31 @@ class LiggghtsMapping:
     energy_ledger: bool = False  # the plugin's ledger is on: its history has the ledger's values too
 
 
-def tangential_of(case):
+def tangential_of(case, plugin: bool = False):
     """(model, keyword, through the plugin) of the case's tangential model in LIGGGHTS; a HarnessError
-    naming why when LIGGGHTS does not offer it with the case's normal law."""
-    m = check_offered("liggghts", case)
+    naming why when LIGGGHTS cannot run it with the case's normal law."""
+    refuse_domain("liggghts", case)
+    m = registry.model(case.tangential)
+    pair = case.pair(0, 0)
     keyword = m.keyword("liggghts")
-    return m, keyword, keyword not in STOCK_TANGENTIAL
+    if keyword and not plugin:
+        check_offered("liggghts", case)
+        return m, keyword, keyword not in STOCK_TANGENTIAL
+    if not m.plugin_keyword:
+        raise HarnessError(f"the model registry has no LIGGGHTS plugin keyword for {m.name}")
+    if not m.plugin_offers(pair):
+        laws = ", ".join(m.plugin_laws) or "none"
+        others = [c for c in registry.REFERENCE_CODES if c != "liggghts" and m.offered(c, pair)]
+        raise HarnessError(f"LIGGGHTS runs {m.name} through the plugin (tangential {m.plugin_keyword}, "
+                           f"model/liggghts) with normal: {laws} only (its plugin_normal_laws: there LIGGGHTS' k_t "
+                           f"is the model's); the case has normal: {pair.normal}; run {m.name} with --code "
+                           + " or --code ".join(["native"] + others))
+    return m, m.plugin_keyword, True
+
+
+def through_plugin(model_name: str) -> bool:
+    """Whether LIGGGHTS runs the model through the plugin: it has no stock LIGGGHTS keyword for it."""
+    return registry.model(model_name).keyword("liggghts") not in STOCK_TANGENTIAL
 
 
 def _effective_masses(types):
@@ -106,9 +125,9 @@ def _effective_masses(types):
     return {(a.index, b.index): out[k][1] for k, (a, b) in enumerate((a, b) for a in parts for b in parts)}
 
 
-def liggghts_mapping(case) -> LiggghtsMapping:
-    """The LIGGGHTS input of the case."""
-    m, tangential, via_plugin = tangential_of(case)
+def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
+    """The LIGGGHTS input of the case; plugin: the model through the plugin even where LIGGGHTS has a keyword."""
+    m, tangential, via_plugin = tangential_of(case, plugin)
     pairs = [case.pair(a, b) for a in range(len(case.materials)) for b in range(len(case.materials))]
     normal = pairs[0].normal
     damping = pairs[0].damping

@@ -34,9 +34,10 @@ import numpy as np
 
 from harness.core import paths, resolved_case
 from harness.core.errors import HarnessError
-from reference import bench_inputs, code_runner
+from reference import bench_inputs, code_runner, liggghts_mapping
 
-#: the tangential model each reference code runs in the benchmark
+#: the tangential model each reference code runs in the benchmark (the bench's choice of configurations, like
+#: bench_command.py's list of runs: not a description of the models, which is the registry's)
 REFERENCE_MODEL = {"liggghts": "liggghts_history", "lammps": "lammps_mindlin"}
 #: LAMMPS' specialised gran/hertz/history (bench.csv model; not a model of the registry: the scene is
 #: resolved with RESOLVE_MODEL's and reference/bench_inputs.py takes the material numbers from it)
@@ -386,8 +387,8 @@ def run_reference(case, config: Config, steps: int, run_dir: Path, timeout: floa
     env = dict(MPI_ENV)
     try:
         cmd = reference_command(config.code, config.threads)
-        if config.code == "liggghts" and config.model == "proposed":
-            env["LD_PRELOAD"] = str(code_runner.plugin_path())  # `tangential proposed`: model/liggghts
+        if config.code == "liggghts" and liggghts_mapping.through_plugin(config.model):
+            env["LD_PRELOAD"] = str(code_runner.plugin_path())  # the plugin's model (model/liggghts)
         every = write_reference_inputs(config.code, case, steps, run_dir, ledger=config.ledger, model=config.model)
     except HarnessError as e:
         return RunFailure(config, str(e))

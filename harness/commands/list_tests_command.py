@@ -16,6 +16,6 @@ def run(args):
         o = load_oracles(case)
         print(f"verification|verification.{case.stem}|{case.resolve()}|verify")
         for rep in o.replicas:
-            name = f"reference.{case.stem}.{rep.code}.{rep.model}"
+            name = f"reference.{case.stem}.{rep.code}.{'demv_' if rep.plugin else ''}{rep.model}"
             print(f"reference|{name}|{case.resolve()}|replicas|--check|--pair|{rep.label}")
     return 0

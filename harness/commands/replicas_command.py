@@ -1,7 +1,10 @@
-"""`harness replicas [CASE.yaml ...] [--pair CODE:MODEL] [--check] [--out DIR]`
+"""`harness replicas [CASE.yaml ...] [--pair CODE:MODEL] [--every-plugin-model] [--check] [--out DIR]`
 
-Runs each case's replica pairs (its `oracles.cross_code.replicas`): the native
-replica of a reference code's model and that code itself, on the same case,
+Runs each case's replica pairs (its `oracles.cross_code.replicas`, or the --pair
+ones; `liggghts:demv/MODEL` is MODEL through the LIGGGHTS plugin, model/liggghts,
+even where LIGGGHTS has a keyword of its own for it; --every-plugin-model: every
+model of the registry the plugin runs with the case's normal law, through the
+plugin): the native replica of a reference code's model and that code itself, on the same case,
 and prints the agreement table (harness/analysis/diff.py, the one comparator),
 max over every dumped step of the relative error of positions (against the
 displacement over the run), velocities and angular velocities (against their
@@ -17,7 +20,8 @@ import tempfile
 from pathlib import Path
 
 from harness.analysis.diff import diff_runs, replica_verdicts
-from harness.core import paths
+from harness.core import models as registry
+from harness.core import paths, resolved_case
 from harness.core.errors import HarnessError
 from harness.core.runs import load_run
 from harness.execution.execute import RunSpec, execute
@@ -34,7 +38,11 @@ def register(sub):
     p = sub.add_parser("replicas", help="native replicas against the reference codes", description=__doc__)
     p.add_argument("cases", nargs="*", type=Path, help="case files (default: every case that declares oracles.cross_code)")
     p.add_argument("--pair", action="append", default=[], metavar="CODE:MODEL",
-                   help="only these pairs (default: the case's oracles.cross_code.replicas)")
+                   help="only these pairs (default: the case's oracles.cross_code.replicas); liggghts:demv/MODEL: "
+                        "MODEL through the LIGGGHTS plugin (model/liggghts)")
+    p.add_argument("--every-plugin-model", action="store_true",
+                   help="the pairs liggghts:demv/MODEL of every registry model the plugin runs with the case's "
+                        "normal law (demv models --json: plugin.normal_laws), instead of the case's replicas")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides",
                    help="case overrides for both runs (as demv run --set), e.g. contact.coulomb_check=total")
     p.add_argument("--check", action="store_true", help="exit 1 when a pair misses its tolerance")
@@ -44,9 +52,9 @@ def register(sub):
 
 def agreement(case, replica, out_dir, tolerance, overrides=()):
     """The row of the table: the native replica against the code, and the failed verdicts."""
+    spec = RunSpec(replica.code, replica.model, plugin=replica.plugin)
     native = execute(case, RunSpec("native", replica.model), list(overrides), out_dir / f"native__{replica.model}")
-    ref = execute(case, RunSpec(replica.code, replica.model), list(overrides),
-                  out_dir / f"{replica.code}__{replica.model}")
+    ref = execute(case, spec, list(overrides), out_dir / spec.dirname)
     d = diff_runs(load_run(native, label=f"native:{replica.model}"), load_run(ref, label=replica.label))
     row = {"steps": d["steps"], "x": d["max_rel_x"], "v": d["max_rel_v"], "w": d["max_rel_w"],
            "max_rel_err_energy": d.get("max_rel_energy"), "energy_step": d.get("energy_step"),
@@ -82,7 +90,11 @@ def run(args):
         base = args.out or Path(tmp)
         for case in cases:
             oracles = load_oracles(case)
-            pairs = [Replica(*p.split(":", 1)) for p in args.pair] if args.pair else oracles.replicas
+            if args.every_plugin_model:
+                pair = resolved_case.resolve(case, list(args.overrides)).pair(0, 0)
+                pairs = [Replica(registry.PLUGIN_CODE, m, plugin=True) for m in registry.plugin_models(pair)]
+            else:
+                pairs = [Replica.parse(p) for p in args.pair] if args.pair else oracles.replicas
             for rep in pairs:
                 try:
                     r, failed = agreement(case, rep, base / case.stem, oracles.replica_tolerance, args.overrides)

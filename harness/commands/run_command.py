@@ -1,4 +1,4 @@
-"""`harness run CASE.yaml --code native|liggghts|lammps [--set ...] --out DIR`."""
+"""`harness run CASE.yaml --code native|liggghts|lammps [--plugin] [--set ...] --out DIR`."""
 import json
 import os
 import sys
@@ -23,6 +23,10 @@ def register(sub):
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY.PATH=VALUE",
                    help="overrides one field of the case, e.g. contact.tangential=liggghts_history or "
                         "time.dt=1e-8 (repeatable)")
+    p.add_argument("--plugin", action="store_true",
+                   help="--code liggghts: run the model through the plugin (model/liggghts, `tangential "
+                        "demv/NAME`) even where LIGGGHTS has a keyword of its own for it (liggghts_history: "
+                        "`history`); a model LIGGGHTS has no keyword for always runs through the plugin")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=run)
 
@@ -54,7 +58,7 @@ def add_warnings(summary_path: Path, warnings):
 
 
 def run(args):
-    status = run_code(args.case, args.code, args.overrides, args.out)
+    status = run_code(args.case, args.code, args.overrides, args.out, plugin=args.plugin)
     w = dt_warning(resolved_case.resolve(args.case, args.overrides))
     summary = args.out / "summary.json"
     add_warnings(summary, [w] if w else [])

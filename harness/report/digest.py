@@ -14,6 +14,7 @@ Verdicts (cases/*.yaml `oracles`, harness/verification/checks.py):
 from dataclasses import dataclass, field
 
 from harness.analysis.diff import diff_runs
+from harness.core import models as registry
 from harness.verification.numbers import energy_numbers
 
 #: replica agreement: the largest of these relative errors of a reference run against its native replica
@@ -51,9 +52,12 @@ def comparison_pairs(labels):
     against every other run."""
     pairs = []
     for label in labels:
-        code, model = label.split(":", 1)
+        name = registry.parse_run_name(label)
+        code, model = name.code, name.model
         if code != "native" and f"native:{model}" in labels:
             pairs.append((f"native:{model}", label))
+    # a role, not a per-model table: proposed is the model this project verifies (README.md), so every run is
+    # also compared with it
     if "native:proposed" in labels:
         pairs += [("native:proposed", label) for label in labels if label != "native:proposed"]
     return pairs

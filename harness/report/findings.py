@@ -31,7 +31,7 @@ def _g(x):
 
 
 def _model(label):
-    return label.split(":", 1)[1]
+    return registry.parse_run_name(label).model
 
 
 # ----------------------------------------------------------------------------- energy

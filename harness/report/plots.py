@@ -25,7 +25,8 @@ UNITS = {"vx": "m/s", "vy": "m/s", "vz": "m/s", "wx": "rad/s", "wy": "rad/s", "w
 
 
 def style(_k, label):
-    code, _, model = label.partition(":")
+    name = registry.parse_run_name(label)
+    code, model = name.code, name.model
     order = registry.names()
     k = order.index(model) if model in order else len(order)
     return {"color": COLOURS[k % 10], "ls": "-" if code == "native" else (0, (4, 3)),

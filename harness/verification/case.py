@@ -5,6 +5,7 @@ from pathlib import Path
 
 from harness.core.resolved_case import resolve
 from harness.execution import case_runs
+from harness.execution.execute import RunSpec
 from harness.verification import baseline
 from harness.verification.checks import evaluate
 from harness.verification.numbers import run_numbers
@@ -43,6 +44,10 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
     rc = resolve(case, [])
     resolved = rc.raw  # demv resolve's JSON
     specs = case_runs.plan(rc.pair(0, 0), codes, models)
+    # a declared replica the plan does not run (liggghts:demv/MODEL: the model through the LIGGGHTS plugin)
+    specs += [RunSpec(rep.code, rep.model, plugin=rep.plugin) for rep in oracles.replicas
+              if rep.code in codes and (models is None or rep.model in models)
+              and rep.label not in {s.label for s in specs}]
     runs = case_runs.run_all(case, specs, out_dir, progress=progress)
     numbers = {}
     for label, run in runs.items():

@@ -8,7 +8,7 @@
       energy_closure: {models: [proposed], max_residual: 1.0e-4}
       cross_code:
         tolerance: 1.0e-9                  # replica vs reference code: x, v, w, energy, forces
-        replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, ...]
+        replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, ...]   # liggghts:demv/NAME: the plugin
       known_deviations:                    # checks that fail for a stated physical reason
         - {oracle: rigid_body_sliding, run: native:proposed, quantity: spin, reason: "..."}
 
@@ -24,7 +24,7 @@ from pathlib import Path
 import yaml
 
 from harness.core.errors import HarnessError
-from harness.core.models import REFERENCE_CODES
+from harness.core.models import REFERENCE_CODES, RunName, parse_run_name
 
 ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding", "stick_tangential_restitution")
 DEFAULT_REPLICA_TOLERANCE = 1e-9
@@ -36,10 +36,19 @@ DEVIATION_KEYS = ("oracle", "run", "quantity", "reason")
 class Replica:
     code: str
     model: str
+    plugin: bool = False  # liggghts:demv/MODEL: the model through the LIGGGHTS plugin (model/liggghts)
 
     @property
     def label(self):
-        return f"{self.code}:{self.model}"
+        return RunName(self.code, self.model, self.plugin).label
+
+    @classmethod
+    def parse(cls, text):
+        """CODE:MODEL or liggghts:demv/MODEL (a HarnessError otherwise)."""
+        n = parse_run_name(text)
+        if n.code not in REFERENCE_CODES:
+            raise HarnessError(f"'{text}' is not CODE:MODEL with CODE one of {', '.join(REFERENCE_CODES)}")
+        return cls(n.code, n.model, n.plugin)
 
 
 @dataclass
@@ -100,11 +109,12 @@ def load_oracles(path) -> Oracles:
             if not o.replica_tolerance > 0:
                 _fail(path, "cross_code.tolerance", "must be in (0, inf)")
         for item in cc.get("replicas") or []:
-            code, _, model = str(item).partition(":")
-            if code not in REFERENCE_CODES or not model:
+            try:
+                o.replicas.append(Replica.parse(item))
+            except HarnessError:
                 _fail(path, "cross_code.replicas", f"'{item}' is not CODE:MODEL with CODE one of "
-                                                   f"{', '.join(REFERENCE_CODES)}")
-            o.replicas.append(Replica(code, model))
+                                                   f"{', '.join(REFERENCE_CODES)} (or liggghts:demv/MODEL, the "
+                                                   "model through the LIGGGHTS plugin)")
     for k, dev in enumerate(raw.get("known_deviations") or []):
         _check_keys(path, f"known_deviations.{k}", dev, DEVIATION_KEYS)
         missing = [key for key in DEVIATION_KEYS if not dev.get(key)]

@@ -98,10 +98,51 @@ class CaseMappings(unittest.TestCase):
         self.assertAlmostEqual(m.per_type_pair["gammat_abs"][0][0] / (math.sqrt(2.0 / 7.0) * gn), 1.0, places=13)
         self.assertAlmostEqual(m.per_type_pair["kt"][0][0], 1.0e5 * 2.0 / 7.0, places=8)
 
-    def test_liggghts_refuses_other_models(self):
+    def test_liggghts_runs_every_other_model_through_the_plugin(self):
+        """A model without a LIGGGHTS keyword: `tangential demv/NAME`, the plugin preloaded, the ledger on, no
+        Coulomb-check setting for a model without the switch; its history: the model's, the stamp, the ledger."""
         case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=incremental_rescale"])
-        with self.assertRaisesRegex(Exception, "liggghts_history"):
+        m = liggghts_mapping.liggghts_mapping(case)
+        self.assertEqual((m.tangential, m.plugin, m.history_size), ("demv/incremental_rescale", True, 3))
+        self.assertIn(("energy_ledger", "on"), m.settings)
+        self.assertNotIn("coulomb_check_total", [k for k, _ in m.settings])
+        self.assertEqual(liggghts_input.contact_history_values(m), 3 + 1 + 17)
+        script = liggghts_input.script(case, m)
+        self.assertIn("tangential demv/incremental_rescale tangential_damping on limitForce off energy_ledger on",
+                      script)
+        self.assertIn("c_cpl[6] c_cpl[25]", script)  # id1 id2 periodic F_e(3), then the overlap after 21 values
+        case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=none"])
+        m = liggghts_mapping.liggghts_mapping(case)
+        self.assertEqual((m.tangential, m.history_size, liggghts_input.contact_history_values(m)), ("demv/none", 0, 18))
+        self.assertIn("pairs.dump c_cpl[1] c_cpl[2] c_cpl[3] c_cpl[22]", liggghts_input.script(case, m))
+
+    def test_liggghts_stock_keyword_or_forced_plugin(self):
+        case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=liggghts_history"])
+        m = liggghts_mapping.liggghts_mapping(case)
+        self.assertEqual((m.tangential, m.plugin, liggghts_input.contact_history_values(m)), ("history", False, 3))
+        self.assertNotIn("energy_ledger", [k for k, _ in m.settings])
+        m = liggghts_mapping.liggghts_mapping(case, plugin=True)
+        self.assertEqual((m.tangential, m.plugin, liggghts_input.contact_history_values(m)),
+                         ("demv/liggghts_history", True, 21))
+
+    def test_liggghts_refuses_a_law_the_plugin_does_not_offer(self):
+        """lammps_mindlin's k_t = kappa 8 G* a with hooke too: LIGGGHTS hooke/stiffness has a constant k_t."""
+        case = resolve(paths.CASES / "oblique_binary_45_hooke.yaml", ["contact.tangential=lammps_mindlin",
+                                                                       "contact.tangential_damping_ratio=0"])
+        with self.assertRaisesRegex(Exception, "demv/lammps_mindlin.*normal: hertz only.*the case has normal: hooke"):
             liggghts_mapping.liggghts_mapping(case)
+
+    def test_stock_keywords_are_the_installed_ones(self):
+        import glob
+        import re
+        headers = glob.glob("/usr/include/liggghts/tangential_model_*.h")
+        if not headers:
+            self.skipTest("no LIGGGHTS headers (libliggghts-dev)")
+        names = set()
+        for h in headers:
+            with open(h) as f:
+                names |= set(re.findall(r"^TANGENTIAL_MODEL\(\w+,\s*([\w/]+)\s*,", f.read(), re.M))
+        self.assertEqual(set(liggghts_mapping.STOCK_TANGENTIAL), names)
 
     def test_liggghts_proposed_is_the_plugin(self):
         """`tangential proposed` (model/liggghts) with the case's Coulomb check and the ledger on."""
@@ -109,7 +150,7 @@ class CaseMappings(unittest.TestCase):
             case = resolve(paths.CASES / "oblique_binary_45.yaml",
                            ["contact.tangential=proposed", f"contact.coulomb_check={check}"])
             m = liggghts_mapping.liggghts_mapping(case)
-            self.assertEqual(m.tangential, "proposed")
+            self.assertEqual((m.tangential, m.plugin), ("proposed", True))
             self.assertIn(("coulomb_check_total", flag), m.settings)
             self.assertIn(("energy_ledger", "on"), m.settings)
             script = liggghts_input.script(case, m)
