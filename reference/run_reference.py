@@ -39,7 +39,7 @@ from .mapping import MAPPING_FILE, notes_markdown
 
 STEPS_FILE = "steps.demv"
 #: the dumped overlap of a LIGGGHTS pair must be R_i + R_j - |x_i - x_j| of the dumped positions to this
-#: fraction of the smallest radius (measured: 0 to a few 1e-16; another history value in its column is
+#: fraction of the smallest radius (measured: exactly 0 on three cases and models; another history value in its column is
 #: not: a wrong history size in liggghts_input.contact_history_values)
 OVERLAP_CHECK = 1e-9
 

@@ -9,7 +9,8 @@ findings, written from the data (harness/report/findings.py); the case x model
 matrices (verdict, energy residual, replica agreement); every case, folded
 (trajectories of every particle, the energy terms stacked, the residual on a
 log axis, the tangential force against the friction limit, the oracles'
-checks, the observables, the differences between runs); then the studies:
+checks, the observables, the differences between runs, the parameter mapping of each reference run:
+which formula turned the case into each number of the code's input, its mapping.md); then the studies:
 work-precision (from --sweeps), stability (from --stability) and performance
 (from --bench, `harness bench`). A study section whose outputs are missing
 says which command produces them. How to read it: docs/reading-the-report.md.
@@ -30,6 +31,7 @@ from harness.report.report_writer import Report, slug
 from harness.report.tables import diff_rows, friction_limit_of, observable_rows
 from harness.verification.case import run_case
 from reference import code_runner
+from reference.mapping import MAPPING_FILE, notes_rows
 
 DEFAULT_OUT = paths.REPO / "reports" / "latest"
 DEFAULT_RUNS = paths.REPO / "runs" / "report"
@@ -200,6 +202,7 @@ def _case_section(report, result, dg, figs, anchor, out):
         report.heading("Differences between runs (relative, one comparator with a floor)", 4,
                        anchor=f"{anchor}-differences")
         report.table(head, rows)
+    _mapping_notes(report, result, anchor)
     if result.checks:
         failed = sum(not ch.ok for ch in result.checks)
         known = sum(bool(ch.known_deviation) and ch.ok for ch in result.checks)
@@ -211,6 +214,27 @@ def _case_section(report, result, dg, figs, anchor, out):
                                                            else "")]
                       for ch in result.checks])
         report.close_details()
+    report.close_details()
+
+
+def _mapping_notes(report, result, anchor):
+    """The reference runs' mapping.md (reference/run_reference.py), folded: each number of the code's input,
+    its value and the formula that made it from the case."""
+    mapped = [(label, run.path / MAPPING_FILE) for label, run in result.runs.items()
+              if not isinstance(run, str) and (run.path / MAPPING_FILE).exists()]
+    if not mapped:
+        return
+    report.open_details(f"{result.case.stem}: how the case became each code's input ({len(mapped)} reference "
+                        "runs)", f"{anchor}-mapping", in_toc=False)
+    report.paragraph("The parameter mapping of each reference run (reference/liggghts_mapping.py, "
+                     "reference/lammps_mapping.py, the exact-input solvers of reference/exact_inputs.py): every "
+                     "number of the code's input with the formula that turned the case into it, as the run folder's "
+                     f"`{MAPPING_FILE}` has it. The replay checks the result on every step (the normal force "
+                     "against the native law: `replay_checks` in summary.json, "
+                     "docs/why-does-a-reference-run-differ.md).", cls="legend")
+    for label, path in mapped:
+        report.paragraph(f"**{label}**")
+        report.table(["quantity", "value", "formula"], notes_rows(path.read_text()))
     report.close_details()
 
 
