@@ -39,6 +39,7 @@ import pandas as pd
 from harness.analysis import analytical
 from harness.analysis.comparator import relative_error
 from harness.analysis.observables import impact_observables
+from harness.core import models as registry
 
 #: (name, what it is) of every observable the sweep measures
 OBSERVABLES = [
@@ -132,7 +133,7 @@ def analytical_values(case, prediction):
             vals["normal_restitution"] = case.restitution
             basis["normal_restitution"] = "e (design value of the liggghts damping)"
     elif p.damping == "liggghts":
-        lin = analytical.linear_impact(p.kn, m_eff, case.restitution)
+        lin = analytical.linear_impact(p.kn, m_eff, p.beta, case.restitution)
         vals["contact_duration"] = lin["contact_duration"]
         basis["contact_duration"] = "linear spring-dashpot, exact"
         vals["normal_restitution"] = case.restitution
@@ -225,17 +226,26 @@ def orders(sweep, reference_uncertainty):
 # ----------------------------------------------------------------------------- figures
 
 CODE_STYLE = {"native": ("o", "-"), "liggghts": ("s", "--"), "lammps": ("^", ":")}
-MODEL_COLORS = {
-    "proposed": "#000000", "liggghts_history": "#1f77b4", "incremental_rescale": "#ff7f0e",
-    "lammps_linear_history": "#2ca02c", "lammps_mindlin": "#d62728", "lammps_mindlin_rescale": "#9467bd",
-    "lammps_mindlin_force": "#8c564b", "lammps_mindlin_rescale_force": "#e377c2", "none": "#7f7f7f",
-}
+#: the colour of each model: the registry's first model (the subject, proposed) black and drawn thicker,
+#: then this palette in registry order (matplotlib's tab10); a model the registry does not list: OTHER_COLOR
+SUBJECT_COLOR = "#000000"
+PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22")
+OTHER_COLOR = "#17becf"
+
+
+def model_color(model):
+    """(colour, is the subject) of a model from its index in the registry (no table of names)."""
+    k = registry.names().index(model) if model in registry.names() else None
+    if k is None:
+        return OTHER_COLOR, False
+    return (SUBJECT_COLOR, True) if k == 0 else (PALETTE[(k - 1) % len(PALETTE)], False)
 
 
 def _style(code, model):
     marker, ls = CODE_STYLE.get(code, ("x", "-."))
-    return dict(color=MODEL_COLORS.get(model, "#17becf"), marker=marker, ls=ls,
-                lw=2.0 if model == "proposed" else 1.2, ms=5 if code == "native" else 6,
+    color, subject = model_color(model)
+    return dict(color=color, marker=marker, ls=ls,
+                lw=2.0 if subject else 1.2, ms=5 if code == "native" else 6,
                 mfc="none" if code != "native" else None)
 
 

@@ -1,26 +1,21 @@
 """The tables of a case's runs, shared by `harness compare` and `harness report`."""
+import numpy as np
+
 from harness.analysis.diff import diff_runs
 from harness.analysis.observables import impact_observables
+from harness.core import demv
 from harness.core import models as registry
-from harness.core.errors import HarnessError
 from harness.report.digest import comparison_pairs
 from harness.verification.numbers import energy_numbers
 
-#: the registry's friction_limit formulas, as functions of mu and the normal force
-FRICTION_LIMITS = {"mu max(F_n, 0)": lambda mu, fn: mu * (fn * (fn > 0)), "mu |F_n|": lambda mu, fn: mu * abs(fn)}
-
 
 def friction_limit_of(label, mu):
-    """The friction limit the run's model uses (the registry's friction_limit), as a function of the normal
-    force; None for a model without tangential force."""
-    m = registry.model(label.split(":", 1)[1])
+    """The friction limit the run's model uses, as a function of an array of normal forces: the model's own
+    friction_limit_of (`demv law`, one call for the whole array); None for a model without tangential force."""
+    m = registry.model_of_label(label)
     if not m.tangential_force:
         return None
-    if m.friction_limit not in FRICTION_LIMITS:
-        raise HarnessError(f"model {m.name}: friction limit '{m.friction_limit}' has no formula in "
-                           "harness/report/tables.py FRICTION_LIMITS")
-    law = FRICTION_LIMITS[m.friction_limit]
-    return lambda fn: law(mu, fn)
+    return lambda fn: np.asarray(demv.friction_limit(m.name, mu, np.asarray(fn, dtype=float).ravel()), dtype=float)
 
 
 def _fmt(v, spec=".3e"):

@@ -1,5 +1,4 @@
 """Evaluating a case's oracles (harness/verification/oracles.py) on its runs."""
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -8,6 +7,7 @@ from harness.analysis import analytical
 from harness.analysis.comparator import relative_error
 from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
+from harness.core import demv
 from harness.core import models as registry
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02,
@@ -74,7 +74,7 @@ def analytical_checks(name, tol, resolved, label, run):
         for q in ("max_overlap", "max_normal_force", "contact_duration"):
             checks.append(_rel(name, label, q, o[q], ref[q], tol))
     elif name == "linear_normal_impact":
-        ref = analytical.linear_impact(pair["kn"], m_eff, resolved["case"]["contact"]["restitution"])
+        ref = analytical.linear_impact(pair["kn"], m_eff, pair["beta"], resolved["case"]["contact"]["restitution"])
         checks.append(_rel(name, label, "contact_duration", o["contact_duration"], ref["contact_duration"], tol))
         e = ref["normal_restitution"]
         checks.append(Check(name, label, "normal_restitution", o["normal_restitution"], e, RESTITUTION_TOLERANCE,
@@ -145,35 +145,37 @@ TOTAL_CHECK_REASON = ("coulomb_check total (MODEL.md §7.4): the reset spring F_
                       "the elastic trial, so the friction increment has no sign; a decrease is energy the check creates")
 
 
-def _tangential_stiffness(case, i, j, overlap):
-    """k_t of a contact from the raw case: hooke kappa k_n; hertz kappa 8 G* sqrt(R* delta)."""
-    c = case["contact"]
-    kappa = 1.0 if c.get("kt_over_kn") is None else float(c["kt_over_kn"])
-    if c["normal"] == "hooke":
-        return kappa * float(c["kn"])
-    parts = {int(p["id"]): p for p in case["particles"]}
-    pi = parts[i]
-    mats = [case["materials"][pi["material"]],
-            case["materials"][case["walls"][-j - 1]["material"] if j < 0 else parts[j]["material"]]]
-    inv_g = sum(2.0 * (2.0 - m["poisson_ratio"]) * (1.0 + m["poisson_ratio"]) / m["youngs_modulus"] for m in mats)
-    ri = float(pi["radius"])
-    r_eff = ri if j < 0 else ri * float(parts[j]["radius"]) / (ri + float(parts[j]["radius"]))
-    return kappa * 8.0 / inv_g * math.sqrt(r_eff * max(overlap, 0.0))
+def _tangential_stiffnesses(resolved, contacts):
+    """k_t of every row of a contacts.csv table (columns i, j, overlap): the kernel's Mindlin-type k_t
+    (tangential_stiffness.h, the stiffness of every elastic-check model) at the row's overlap, from `demv
+    law` (one call per contact pair, with its R* and material pair)."""
+    index = {int(p["id"]): k for k, p in enumerate(resolved["particles"])}
+    kt = np.zeros(len(contacts))
+    for (i, j), rows in contacts.groupby(["i", "j"]).indices.items():
+        i, j = int(i), int(j)
+        r_eff, m_eff, pair = (analytical.effective_pair(resolved, index[i], wall=-j - 1) if j < 0 else
+                              analytical.effective_pair(resolved, index[i], index[j]))
+        overlaps = contacts.overlap.to_numpy(dtype=float)[rows]
+        law = demv.normal_law(pair, [(max(d, 0.0), r_eff, m_eff, 0.0) for d in overlaps])
+        kt[rows] = [r.kt for r in law]
+    return kt
 
 
-def _slip_turn_bound(case, run):
+def _slip_turn_bound(resolved, run):
     """Per energy row, MODEL.md §7.4's bound on a step's friction decrease of the elastic-check models,
     sum over the contacts active at the step of k_t |v_t dt|^2 / 2 (v_t the contact point's tangential
     velocity with arms R, the larger at the step's two ends)."""
+    case = resolved["case"]
     steps = run.energy.step.to_numpy()
     bound = np.zeros(len(steps))
     if run.contacts.empty:
         return bound
+    stiffness = _tangential_stiffnesses(resolved, run.contacts)
     traj = {pid: run.particle(pid).set_index("step") for pid in run.particle_ids}
     radius = {int(p["id"]): float(p["radius"]) for p in case["particles"]}
     row = {int(s): k for k, s in enumerate(steps)}
     dt = run.dt
-    for c in run.contacts.itertuples():
+    for k, c in enumerate(run.contacts.itertuples()):
         i, j, s = int(c.i), int(c.j), int(c.step)
         vt = 0.0
         for step in (s - 1, s):
@@ -194,14 +196,14 @@ def _slip_turn_bound(case, run):
                     [b.wx, b.wy, b.wz]), n)
             vt = max(vt, float(np.linalg.norm(vc - (vc @ n) * n)))
         if s in row:
-            bound[row[s]] += 0.5 * _tangential_stiffness(case, i, j, float(c.overlap)) * (vt * dt) ** 2
+            bound[row[s]] += 0.5 * stiffness[k] * (vt * dt) ** 2
     return bound
 
 
 def _coulomb_check(resolved, model):
-    if model == "proposed":
-        return resolved["case"]["contact"].get("coulomb_check") or "elastic"
-    return registry.model(model).coulomb_check
+    """The force a run's limit is checked on: the case's contact.coulomb_check for a model that takes it (its
+    registry coulomb_checks are not empty), else the model's own coulomb_check."""
+    return registry.model(model).coulomb_check_for(resolved["case"]["contact"].get("coulomb_check"))
 
 
 def second_law_checks(resolved, runs):
@@ -226,7 +228,7 @@ def second_law_checks(resolved, runs):
             if term == "diss_friction" and not total_check:
                 # output.every > 1: a row spans `every` steps, each bounded (with the row's v_t and k_t)
                 every = int((run.summary["case"].get("output") or {}).get("every", 1))
-                allowed += every * _slip_turn_bound(resolved["case"], run)[1:]
+                allowed += every * _slip_turn_bound(resolved, run)[1:]
             k = int(np.argmax(dip / allowed))
             c = Check("second_law", label, f"{term}_max_decrease_over_E0", float(dip[k]) / e0 + 0.0, 0.0,
                       float(allowed[k]) / e0, bool(dip[k] <= allowed[k]))
@@ -260,7 +262,7 @@ def evaluate(oracles, resolved, runs, analytical_runs):
             run = runs.get(label)
             if run is None or isinstance(run, str):
                 continue
-            model = label.split(":", 1)[1]
+            model = registry.parse_run_name(label).model
             if oracles.analytical_models is not None and model not in oracles.analytical_models:
                 continue
             if name in ("rigid_body_sliding", "stick_tangential_restitution") and \
