@@ -15,7 +15,7 @@ from a data file (`read_data`), dump nothing during the run and sample the physi
 The contact parameters are the ones of the verification runs (liggghts_mapping.py, lammps_mapping.py: LIGGGHTS `model
 hertz tangential history`; LAMMPS `hertz/material ... damping tsuji ... tangential mindlin`, constants
 chosen to match LIGGGHTS' damping); the neighbour settings are those of the native run: bins with the
-case's skin (neighbor.skin or 0.1 x the largest diameter), rebuilt when a particle has moved half of it.
+case's skin (`demv resolve` "skin": neighbor.skin or the native default), rebuilt when a particle has moved half of it.
 With more than one rank the box is split along x only (`processors * 1 1`: a flat bed has all its atoms
 in the lower part of a tall box).
 
@@ -112,10 +112,11 @@ def domain_of(case) -> Tuple[List[float], List[float], List[bool]]:
 
 
 def skin_of(case) -> float:
-    n = case.case.get("neighbor") or {}
-    if n.get("skin") is not None:
-        return float(n["skin"])
-    return 0.1 * 2.0 * max(p.radius for p in case.particles)
+    """The native run's Verlet skin (`demv resolve` "skin": neighbor.skin, or the native default)."""
+    if case.skin is None:
+        raise HarnessError(f"case '{case.name}': `demv resolve` gave no neighbour skin: the build is older than the "
+                           "harness, rebuild the project (README.md)")
+    return float(case.skin)
 
 
 def _without_domain(case):

@@ -5,7 +5,8 @@ Hertz normal impact, relative normal speed v0:
     F_max     = 4/3 E* sqrt(R*) delta_max^(3/2)
     t_c       = 2.868 (m*^2 / (R* E*^2 v0))^(1/5)
 Linear spring-dashpot:
-    t_c = pi / sqrt(k_n/m* - (gamma_n / (2 m*))^2), restitution e
+    t_c = pi / sqrt(k_n/m* - (gamma_n / (2 m*))^2), gamma_n = -2 beta sqrt(m* k_n), restitution e
+    (beta = ln e / sqrt(ln^2 e + pi^2), the pair's, from `demv resolve`)
 Rigid-body oblique impact on a plane in gross sliding:
     v_t' = v_t - mu (1 + e) v_n,  w' = w + 5/2 mu (1 + e) v_n / R
     sliding throughout when tan(theta) > 7/2 mu (1 + e) (theta from the normal)
@@ -15,8 +16,18 @@ Stick throughout, linear law, e = 1 (MODEL.md §7.2), from the case's raw parame
     beta_t = -cos(omega_t t_c)   (a wall: m_j, I_j infinite)
 Time-step limits:
     Rayleigh dt_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))
+
+What the kernel computes is asked of it: R*, m* (`demv law` effective, effective_pair), beta (`demv resolve`).
+The formulas that remain here are the analytical references themselves, independent of the kernel on
+purpose (they are what a run is checked against): the Hertz impact, the linear spring-dashpot (its damping
+-2 beta sqrt(m* k_n) included), rigid-body sliding, the stick oscillator of §7.2 (which takes the masses,
+m* and m_t from the raw case, not from `demv resolve`, so that a wrong mass in the kernel's case reading
+shows), its error budget and the Rayleigh time step. harness/verification/chung_ooi_theory.py is another
+such independent oracle.
 """
 import math
+
+from harness.core import demv
 
 #: t_c = HERTZ_CONTACT_TIME_FACTOR (m*^2 / (R* E*^2 v0))^(1/5); 2.868 = 2.94328 (15/16)^(2/5)
 HERTZ_CONTACT_TIME_FACTOR = 2.868
@@ -24,28 +35,23 @@ HERTZ_CONTACT_TIME_FACTOR = 2.868
 RAYLEIGH_A, RAYLEIGH_B = 0.1631, 0.8766
 
 
-def beta(e):
-    l = math.log(e)
-    return l / math.sqrt(l * l + math.pi * math.pi)
-
-
 def effective_pair(resolved, i_index=0, j_index=1, wall=None):
-    """R*, m*, E*, G* of particles i, j (indices into resolved['particles']) or of
-    particle i on wall `wall` (index into resolved['walls'])."""
+    """R*, m* (the kernel's mixing, `demv law` effective) and the pair parameters (E*, G*, ... as `demv
+    resolve` prints them) of particles i, j (indices into resolved['particles']) or of particle i on wall
+    `wall` (index into resolved['walls'])."""
     p = resolved["particles"]
     nm = len(resolved["materials"])
     pi = p[i_index]
     if wall is not None:
         w = resolved["walls"][wall]
-        r_eff, m_eff = pi["radius"], pi["mass"]
+        (r_eff, m_eff), = demv.effective([[pi["radius"], pi["mass"]]])
         if w.get("rigid"):  # a rigid plane (cases/README.md): the pair of `rigid_wall_pairs`
             return r_eff, m_eff, resolved["rigid_wall_pairs"][pi["material"]]
         mj = w["material"]
     else:
         pj = p[j_index]
         mj = pj["material"]
-        r_eff = pi["radius"] * pj["radius"] / (pi["radius"] + pj["radius"])
-        m_eff = pi["mass"] * pj["mass"] / (pi["mass"] + pj["mass"])
+        (r_eff, m_eff), = demv.effective([[pi["radius"], pi["mass"], pj["radius"], pj["mass"]]])
     pair = resolved["pairs"][pi["material"] * nm + mj]
     return r_eff, m_eff, pair
 
@@ -59,8 +65,10 @@ def hertz_impact(r_eff, m_eff, e_eff, v0):
     }
 
 
-def linear_impact(kn, m_eff, e):
-    gamma = -2.0 * beta(e) * math.sqrt(m_eff * kn)
+def linear_impact(kn, m_eff, beta, e):
+    """The linear spring-dashpot's contact time and restitution; beta: the pair's (`demv resolve`) for the
+    restitution e."""
+    gamma = -2.0 * beta * math.sqrt(m_eff * kn)
     return {
         "contact_duration": math.pi / math.sqrt(kn / m_eff - (gamma / (2.0 * m_eff)) ** 2),
         "normal_restitution": e,

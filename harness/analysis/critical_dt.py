@@ -183,7 +183,7 @@ def first_touches(case) -> List[Touch]:
     """Every pair that touches when moved ballistically, with its normal approach speed at touch.
     `case` is a harness.core.resolved_case.ResolvedCase."""
     ps = case.particles
-    out = []
+    out, mixing = [], []
     for a in range(len(ps)):
         for b in range(a + 1, len(ps)):
             pi, pj = ps[a], ps[b]
@@ -192,18 +192,19 @@ def first_touches(case) -> List[Touch]:
                 continue
             t, n, ov = hit
             u = np.asarray(pi.velocity, float) - np.asarray(pj.velocity, float)
-            r_eff = pi.radius * pj.radius / (pi.radius + pj.radius)
-            m_eff = pi.mass * pj.mass / (pi.mass + pj.mass)
-            out.append(Touch(a, b, t, -float(u @ n), ov, r_eff, m_eff, (pi.material, pj.material),
-                             f"{pi.id}-{pj.id}"))
+            out.append(Touch(a, b, t, -float(u @ n), ov, 0.0, 0.0, (pi.material, pj.material), f"{pi.id}-{pj.id}"))
+            mixing.append([pi.radius, pi.mass, pj.radius, pj.mass])
     for a, p in enumerate(ps):
         for w in case.walls:
             hit = _ballistic_wall(p.position, p.velocity, p.radius, w.point, w.normal, case.gravity)
             if hit is None:
                 continue
             t, vn, ov = hit
-            out.append(Touch(a, -1 - w.index, t, vn, ov, p.radius, p.mass, (p.material, case.wall_partner(w)),
+            out.append(Touch(a, -1 - w.index, t, vn, ov, 0.0, 0.0, (p.material, case.wall_partner(w)),
                              f"{p.id}-wall{w.index}"))
+            mixing.append([p.radius, p.mass])
+    for c, (r_eff, m_eff) in zip(out, demv.effective(mixing)):  # R*, m*: the kernel's (`demv law`)
+        c.r_eff, c.m_eff = r_eff, m_eff
     for c in out:
         vn = c.normal_speed
         if c.initial_overlap > 0.0:

@@ -87,6 +87,7 @@ class ResolvedCase:
     damping_coefficient_input: Optional[float] = None  # contact.damping_coefficient as given
     raw: dict = field(default_factory=dict)
     rigid_wall_pairs: List[PairParameters] = field(default_factory=list)  # by particle material
+    skin: Optional[float] = None  # the neighbour list's Verlet skin, m: neighbor.skin or the native default
 
     def pair(self, ma: int, mb: int) -> PairParameters:
         """The parameters of material pair (ma, mb); mb = RIGID: material ma against a rigid plane."""
@@ -181,6 +182,7 @@ def parse_resolved(text: str) -> ResolvedCase:
         damping_coefficient_input=None if coefficient is None else float(coefficient),
         raw=doc,
         rigid_wall_pairs=rigid_pairs if doc.get("rigid_wall_pairs") else [],
+        skin=doc.get("skin"),
     )
 
 

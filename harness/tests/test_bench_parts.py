@@ -252,7 +252,8 @@ def bed_case(limit_force=False, second_material=False):
     return ResolvedCase(file="bed.yaml", name="bed", case_json_text="{}", case=case, dt=1e-6, steps=100,
                         output_every=100, output_energy=False, tangential="lammps_mindlin", coulomb_check="elastic",
                         materials=materials, particles=particles, walls=[Wall(0, [0, 0, 0], [0, 0, 1], 0)],
-                        pairs=[[pp, pp], [pp, pp]], friction=0.3, gravity=[0.0, 0.0, -9.81], restitution=0.9)
+                        pairs=[[pp, pp], [pp, pp]], friction=0.3, gravity=[0.0, 0.0, -9.81], restitution=0.9,
+                        skin=1e-4)
 
 
 def rebound(kn, r_eff, m_eff, gamman, overlap_peak, steps=20000):

@@ -8,6 +8,22 @@ normal restitution where the derivation takes them as given.
     hertz(...)          §8.1  maximum overlap, maximum force, contact time, and the loading curve F(delta)
     rigid_impact(...)   §8.3  rigid-body impulses: gross sliding or rolling at the end, wall or two spheres
     check_family(...)   the oracle rows of one family's table (test, point, code, model, quantity, error, tolerance)
+
+The formula copies that remain in the Python tree, and why (everything the kernel computes is otherwise asked
+of it: R* and m* and the normal law through `demv law`, beta, E*, G* and the skin through `demv resolve`, a
+model's friction limit, keywords and history through `demv models --json`):
+  * this module: Hertz (E*, R*, m* mixed from the raw case), the rigid-body impulses: an independent oracle;
+  * harness/analysis/analytical.py: the Hertz impact, the linear spring-dashpot (-2 beta sqrt(m* k_n) with the
+    resolved beta), rigid-body sliding, the stick oscillator of MODEL.md §7.2 from the raw case and its error
+    budget, the Rayleigh time step: the analytical references the runs are checked against;
+  * harness/analysis/critical_dt.py: the predicted limits (contact time, oscillator limits, m_t = 2/7 m*):
+    predictions made before a run, from the kernel's law at the predicted overlap;
+  * reference/exact_inputs.py: LAMMPS' own formulas (its tsuji polynomial, its E* mixing, its wall's
+    1.333333333333333), evaluated as LAMMPS evaluates them to find the inputs that reproduce the kernel;
+  * reference/liggghts_mapping.py, lammps_mapping.py: the codes' input definitions (kn = 4/3 E*, kt = kappa 8 G*,
+    kappa k_n) and reference/mapping.py r_t = sqrt(k_t/S_n) as one constant (both codes take it as a number,
+    the kernel only evaluates it at a contact state);
+  * reference/bench_inputs.py: LAMMPS gran/hertz/history's constants (approximate by design, its docstring).
 """
 import math
 from dataclasses import dataclass
