@@ -73,6 +73,16 @@ foreach(case ${DEMV_PLUGIN_CASES})
       ENVIRONMENT "DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
   endforeach()
 endforeach()
+# The adapter is generic (model/liggghts/tests/plugin_generic.py): stock `tangential history` against the
+# plugin's `tangential demv/liggghts_history` to 1e-12, and every registry model the plugin runs with the
+# case's normal law (enumerated by the test: a model added to model/kernel/tangential_models.txt is covered
+# with no edit here) against its native run to the case's tolerance.
+foreach(case oblique_binary_45 oblique_wall_30 oblique_wall_60 oblique_binary_45_hooke)
+  add_test(NAME liggghts-plugin.generic.${case}
+    COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/plugin_generic.py ${PROJECT_SOURCE_DIR}/cases/${case}.yaml)
+  set_tests_properties(liggghts-plugin.generic.${case} PROPERTIES LABELS liggghts-plugin
+    ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;DEMV_REFERENCE_CACHE=${CMAKE_BINARY_DIR}/reference-cache")
+endforeach()
 # The plugin's own ledger (its per-atom demv_* vectors) against the native book
 # of the same run (model/liggghts/tests/ledger_vs_replay.py).
 foreach(case ${DEMV_PLUGIN_CASES})
