@@ -7,8 +7,7 @@ materials:
 contact:
   normal: hertz
   damping: liggghts
-  tangential: proposed
-  coulomb_check: elastic
+  tangential: lammps_linear_history
   kt: 2.0e5
   tangential_damping_ratio: 0
   restitution: 0.9
