@@ -154,9 +154,6 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
     else:
         model = "hooke/stiffness"
         tangential_damping = True
-    if normal == "hertz" and any(p.kt is not None for p in pairs):
-        raise HarnessError("LIGGGHTS' hertz models have k_t proportional to a: they cannot give the constant "
-                           "contact.kt; run it with --code native or --code lammps")
 
     # atom types: hooke/stiffness needs one m* per type pair -> (material, mass); else per material
     types: List[LiggghtsType] = []
@@ -201,6 +198,9 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
     else:
         for k in ("kn", "kt", "gamman_abs", "gammat_abs"):
             ptp[k] = matrix()
+    # the case's constant contact.kt counts for a model that reads it (a file's kt stays in the pair
+    # parameters when --set chose another model, which does not use it)
+    constant_kt = m.reads("kt")
     if model == "hooke/stiffness":
         if damping not in DAMPING_FORMULAS:
             raise HarnessError(f"damping '{damping}' is not available with LIGGGHTS hooke/stiffness")
@@ -232,18 +232,19 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
                 else:
                     m_eff = pair_m_eff[(ta.index, tb.index)]
                 ptp["kn"][i][j] = p.kn
-                ptp["kt"][i][j] = p.kt if p.kt is not None else p.kt_over_kn * p.kn
+                ptp["kt"][i][j] = p.kt if constant_kt and p.kt is not None else p.kt_over_kn * p.kn
                 gamma_queries.setdefault(id(p), (p, []))[1].append((i, j, m_eff))
     if model == "hooke/stiffness":
         # gamma_n of hooke does not depend on the overlap or R*: the kernel's law at the type pair's m*
         for p, items in gamma_queries.values():
-            if p.kt is not None and p.tangential_damping_ratio is None:
+            given_kt = constant_kt and p.kt is not None
+            if given_kt and p.tangential_damping_ratio is None:
                 raise HarnessError("with the constant contact.kt LIGGGHTS' gammat_abs needs the ratio "
                                    "gamma_t/gamma_n as a number: give contact.tangential_damping_ratio")
             law = demv.normal_law(p, [(0.0, 0.0, m_eff, 0.0) for _, _, m_eff in items])
             for (i, j, _), r in zip(items, law):
                 ptp["gamman_abs"][i][j] = r.gamma_n
-                ptp["gammat_abs"][i][j] = r.gamma_t if p.kt is None else p.tangential_damping_ratio * r.gamma_n
+                ptp["gammat_abs"][i][j] = r.gamma_t if not given_kt else p.tangential_damping_ratio * r.gamma_n
 
     settings = [("tangential_damping", "on" if tangential_damping else "off")]
     if model == "hooke/stiffness":
@@ -277,7 +278,8 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
         notes += [
             MappingNote("model", f"hooke/stiffness tangential {tangential}", "normal_model_hooke_stiffness.h"),
             MappingNote("kn", num(p0.kn), "hooke/stiffness: k_n = kn"),
-            MappingNote("kt", num(ptp["kt"][0][0]), "k_t = contact.kt" if p0.kt is not None else "k_t = kappa k_n"),
+            MappingNote("kt", num(ptp["kt"][0][0]), "k_t = contact.kt" if constant_kt and p0.kt is not None
+                        else "k_t = kappa k_n"),
             MappingNote("atom types", f"{nt}", "one per (material, mass) and per wall material: one m* per type pair"),
         ]
         for ta in types:
