@@ -160,6 +160,7 @@ add_library(demv_core STATIC
   model/app/run_case.cpp
   model/app/resolved_case.cpp
   model/app/models_listing.cpp
+  model/app/schema_listing.cpp
   model/app/replay.cpp
   model/app/law_query.cpp
 )

@@ -234,6 +234,9 @@ def run(case_path, code, overrides, out_dir, quiet=False, plugin=False):
         e0 = abs(energy["E0"])
         print(f"  E0 = {energy['E0']:.6g} J, max|residual|/E0 = {energy['max_abs_residual'] / e0:.3e}, "
               f"lost_at_separation/E0 = {energy['lost_at_separation'] / e0:.3e}")
+    elif energy:  # E0 = 0 (at rest, no gravity): no scale, the residual in joules
+        print(f"  E0 = 0 J, max|residual| = {energy['max_abs_residual']:.3e} J (E0 = 0), "
+              f"lost_at_separation = {energy['lost_at_separation']:.3e} J")
     print(f"  force balance of the recovered contacts: {c['max_balance_residual']:.1e}, "
           f"normal force vs the law: {c['max_normal_mismatch']:.1e}"
           + (f"; {int(c['state_disagreements'])} step(s) where the code's history contradicts the slip rule"

@@ -58,11 +58,15 @@ def add_warnings(summary_path: Path, warnings):
 
 
 def run(args):
-    status = run_code(args.case, args.code, args.overrides, args.out, plugin=args.plugin)
+    # the time step against the predicted limit before the run (a reader can stop a long run at once)
     w = dt_warning(resolved_case.resolve(args.case, args.overrides))
+    if w:
+        print(f"harness: warning: {w}", file=sys.stderr)
+    status = run_code(args.case, args.code, args.overrides, args.out, plugin=args.plugin)
     summary = args.out / "summary.json"
     add_warnings(summary, [w] if w else [])
     if summary.exists():
         for text in json.loads(summary.read_text()).get("warnings", []):
-            print(f"harness: warning: {text}", file=sys.stderr)
+            if text != w:  # the dt warning was printed before the run
+                print(f"harness: warning: {text}", file=sys.stderr)
     return status

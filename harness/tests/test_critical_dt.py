@@ -112,3 +112,39 @@ class Prediction(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class WarnedBeforeTheRun(unittest.TestCase):
+    """`harness run` prints the dt warning before the run starts, not after (issue: a dt of twice the
+    contact time ran to its end first), and does not repeat it after the run."""
+
+    def test_order(self):
+        import contextlib
+        import io
+        import tempfile
+        from pathlib import Path
+        from types import SimpleNamespace
+        from unittest import mock
+
+        from harness.commands import run_command
+
+        case = hooke_wall_case(z=1.05e-3, vz=-1.0)  # t_c = pi sqrt(m/k) ~ 3.1e-5 s
+        case.dt = 2.0 * cd.predict(case).t_c
+        err = io.StringIO()
+        seen_at_run = []
+
+        def fake_run(case_path, code, overrides, out, plugin=False):
+            seen_at_run.append(err.getvalue())
+            (out / "summary.json").write_text('{"warnings": []}')
+            return 0
+
+        with tempfile.TemporaryDirectory() as tmp, contextlib.redirect_stderr(err), \
+                mock.patch.object(run_command, "run_code", fake_run), \
+                mock.patch.object(run_command.resolved_case, "resolve", lambda *a, **k: case):
+            args = SimpleNamespace(case=Path("synthetic.yaml"), code="native", overrides=[], out=Path(tmp),
+                                   plugin=False)
+            self.assertEqual(run_command.run(args), 0)
+            summary = (Path(tmp) / "summary.json").read_text()
+        self.assertIn("exceeds the predicted critical time step", seen_at_run[0])
+        self.assertEqual(err.getvalue().count("exceeds the predicted critical time step"), 1)
+        self.assertIn("exceeds the predicted critical time step", summary)

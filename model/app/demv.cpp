@@ -18,6 +18,7 @@
 #include "../case/case_error.h"
 #include "law_query.h"
 #include "models_listing.h"
+#include "schema_listing.h"
 #include "number_format.h"
 #include "replay.h"
 #include "resolved_case.h"
@@ -37,7 +38,8 @@ constexpr const char* kUsage =
     "  demv replay CASE.yaml --code liggghts|lammps --steps FILE --out DIR [--set ...]\n"
     "              [--wall-seconds S] [--code-version TEXT]   a reference run's dumps -> the native outputs\n"
     "  demv law < QUERY.json   the normal slot at given contact states (law_query.h)\n"
-    "  demv models [--json]   the tangential models: history, friction limit, offered by\n";
+    "  demv models [--json]   the tangential models: history, friction limit, offered by\n"
+    "  demv schema --json   the case fields with a list of choices, their choices and defaults\n";
 
 /// `demv COMMAND --help`: what the command does and every argument.
 const std::map<std::string, std::string> kCommandHelp = {
@@ -73,6 +75,10 @@ const std::map<std::string, std::string> kCommandHelp = {
      "demv law < QUERY.json\n"
      "  Answers a JSON query of the normal slot at given contact states (model/app/law_query.h): k_n, S_n,\n"
      "  gamma_n, the force and the potential, for the harness' analytical checks.\n"},
+    {"schema",
+     "demv schema --json\n"
+     "  The case fields whose value is one of a list of choices (the normal and damping laws, the tangential\n"
+     "  models, the Coulomb checks, limit_force, the wall types), with the choices and the default, as JSON.\n"},
     {"models",
      "demv models [--json]\n"
      "  Lists the tangential models: history, friction limit, which reference codes offer them.\n"
@@ -139,8 +145,12 @@ int cmd_run(const std::vector<std::string>& args) {
               r.result.episode_count, r.wall_seconds, dir.string().c_str());
   if (r.result.ledger) {
     const double e0 = r.energy.e0;
-    std::printf("  E0 = %.6g J, max|residual|/E0 = %.3e, lost_at_separation/E0 = %.3e\n", e0,
-                r.energy.max_abs_residual / std::fabs(e0), r.result.final_ledger.lost_at_separation / std::fabs(e0));
+    const double lost = r.result.final_ledger.lost_at_separation;
+    if (e0 == 0.0)
+      std::printf("  E0 = 0 J, %s, lost_at_separation = %.3e J\n", residual_text(r.energy).c_str(), lost);
+    else
+      std::printf("  E0 = %.6g J, %s, lost_at_separation/E0 = %.3e\n", e0, residual_text(r.energy).c_str(),
+                  lost / std::fabs(e0));
   }
   for (const std::string& w : run_warnings(c, r.result, r.energy)) std::cerr << "demv: warning: " << w << "\n";
   return 0;
@@ -211,10 +221,14 @@ int cmd_suite(const std::vector<std::string>& args) {
       try {
         Case c = load_case(file, {"contact.tangential=" + std::string(model)});
         const CaseRun r = run_case(c, fs::path(out) / c.name / std::string(model));
+        // E0 = 0 (at rest, no gravity): the residual and the loss in joules, marked J
         const double e0 = std::fabs(r.energy.e0);
-        std::printf("%-34s %-30s %8ld %8zu %12.5e %14.3e %14.3e %9.3f\n", c.name.c_str(), std::string(model).c_str(),
-                    c.steps, r.result.episode_count, r.energy.e0, r.energy.max_abs_residual / e0,
-                    r.result.final_ledger.lost_at_separation / e0, r.wall_seconds);
+        const double scale = e0 == 0.0 ? 1.0 : e0;
+        const char* unit = e0 == 0.0 ? " J" : "  ";
+        std::printf("%-34s %-30s %8ld %8zu %12.5e %12.3e%s %12.3e%s %9.3f\n", c.name.c_str(),
+                    std::string(model).c_str(), c.steps, r.result.episode_count, r.energy.e0,
+                    r.energy.max_abs_residual / scale, unit, r.result.final_ledger.lost_at_separation / scale, unit,
+                    r.wall_seconds);
       } catch (const std::exception& e) {
         ++failures;
         std::printf("%-34s %-30s FAILED: %s\n", file.c_str(), std::string(model).c_str(), e.what());
@@ -247,6 +261,11 @@ int main(int argc, char** argv) {
     if (cmd == "law") {
       if (!args.empty()) return usage_error("law reads its query from standard input and takes no arguments");
       std::cout << answer_law_query(std::string(std::istreambuf_iterator<char>(std::cin), {}));
+      return 0;
+    }
+    if (cmd == "schema") {
+      if (args.size() != 1 || args[0] != "--json") return usage_error("schema takes --json");
+      std::cout << schema_json();
       return 0;
     }
     if (cmd == "models") {

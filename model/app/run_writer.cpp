@@ -161,9 +161,19 @@ void RunWriter::abandon() {
     fs::remove(temporary_name(dir_ / name), ignored);
 }
 
+std::string residual_text(const EnergySummary& energy) {
+  char buf[96];
+  if (energy.e0 == 0.0)
+    std::snprintf(buf, sizeof buf, "max|residual| = %.3e J (E0 = 0)", energy.max_abs_residual);
+  else
+    std::snprintf(buf, sizeof buf, "max|residual|/E0 = %.3e", energy.max_abs_residual / std::fabs(energy.e0));
+  return buf;
+}
+
 std::vector<std::string> run_warnings(const Case& c, const RunResult& result, const EnergySummary& energy) {
   std::vector<std::string> out;
-  if (result.ledger && std::fabs(energy.max_abs_residual) > kResidualWarningFraction * std::fabs(energy.e0)) {
+  if (result.ledger && energy.e0 != 0.0 &&
+      std::fabs(energy.max_abs_residual) > kResidualWarningFraction * std::fabs(energy.e0)) {
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "%s: the energy residual reaches %.3g of E0 (above %.3g): the time step %.4g s is too large for "

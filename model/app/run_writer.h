@@ -71,8 +71,12 @@ std::filesystem::path temporary_name(const std::filesystem::path& final_path);
 /// Residual above which a run is warned about, as a fraction of |E0|.
 inline constexpr double kResidualWarningFraction = 0.1;
 
+/// The largest energy residual as a reader can use it: over |E0| ("max|residual|/E0 = 1.2e-15"), or in
+/// joules when E0 = 0 (particles at rest without gravity: "max|residual| = 0 J (E0 = 0)"), never a NaN.
+std::string residual_text(const EnergySummary& energy);
+
 /// What a reader must not miss about a run (summary.json `warnings`, and stderr):
-/// an energy residual above kResidualWarningFraction |E0|.
+/// an energy residual above kResidualWarningFraction |E0| (with E0 = 0 there is no scale: no warning).
 std::vector<std::string> run_warnings(const Case& c, const RunResult& result, const EnergySummary& energy);
 
 /// summary.json as text.

@@ -339,8 +339,9 @@ void read_walls(const Reader& rd, const YAML::Node& root, Case& c) {
   for (std::size_t k = 0; k < ws.size(); ++k) {
     const std::string w = "walls." + std::to_string(k);
     rd.check_keys(ws[k], w, kWallKeys);
-    const std::string type = rd.text(ws[k], w, "type", false, "plane");
-    if (type != "plane") rd.fail(w + ".type", "unknown wall type '" + type + "' (valid: plane)");
+    const std::string type = rd.text(ws[k], w, "type", false, std::string(kWallTypes.front()));
+    if (std::find(kWallTypes.begin(), kWallTypes.end(), type) == kWallTypes.end())
+      rd.fail(w + ".type", "unknown wall type '" + type + "' (valid: plane)");
     CaseWall cw;
     cw.point = rd.vector3(ws[k], w, "point", true);
     const Vec3 normal = rd.vector3(ws[k], w, "normal", true);

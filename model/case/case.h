@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct CaseParticle {
   Vec3 velocity = Vec3::Zero();
   Vec3 angular_velocity = Vec3::Zero();
 };
+
+/// walls[k].type: the wall shapes a case can choose (the first is the default).
+inline constexpr std::array<std::string_view, 1> kWallTypes = {"plane"};
 
 struct CaseWall {
   Vec3 point = Vec3::Zero();

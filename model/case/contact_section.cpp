@@ -107,7 +107,7 @@ void read_contact_section(const Reader& rd, const YAML::Node& root, const std::v
   const std::string normal = rd.choice(n, w, "normal", names_of(kNormalLawNames), "");
   k.normal = static_cast<NormalLaw>(std::find(kNormalLawNames.begin(), kNormalLawNames.end(), normal) -
                                     kNormalLawNames.begin());
-  const std::string damping = rd.choice(n, w, "damping", names_of(kDampingModelNames), "liggghts");
+  const std::string damping = rd.choice(n, w, "damping", names_of(kDampingModelNames), std::string(kDefaultDamping));
   k.damping = static_cast<DampingModel>(std::find(kDampingModelNames.begin(), kDampingModelNames.end(), damping) -
                                         kDampingModelNames.begin());
   const std::string tangential = rd.choice(n, w, "tangential", names_of(kTangentialNames), "");
@@ -167,7 +167,7 @@ void read_contact_section(const Reader& rd, const YAML::Node& root, const std::v
     const std::string check = rd.choice(n, w, "coulomb_check", checks, checks.front());
     k.model.coulomb_check = check == "total" ? CoulombCheck::total : CoulombCheck::elastic;
   }
-  k.limit_force = rd.boolean(n, w, "limit_force", false);
+  k.limit_force = rd.boolean(n, w, "limit_force", kDefaultLimitForce);
 }
 
 }  // namespace demv

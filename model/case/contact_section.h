@@ -20,6 +20,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -28,6 +29,10 @@
 #include "case_reader.h"
 
 namespace demv {
+
+/// The choices' defaults (the reader's and `demv schema`'s).
+inline constexpr std::string_view kDefaultDamping = "liggghts";
+inline constexpr bool kDefaultLimitForce = false;
 
 /// Reads and validates root["contact"] into c.contact (c.ignored_fields too);
 /// `override_paths` are the key.path of every --set.

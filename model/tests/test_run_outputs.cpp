@@ -65,6 +65,29 @@ TEST(DemvRun, WritesEveryOutputWithTheContractColumns) {
   fs::remove_all(out);
 }
 
+/// What `demv run` prints, stdout and stderr together.
+std::string demv_output(const std::string& args) {
+  const fs::path log = fresh_dir("printed");
+  const std::string cmd = std::string(DEMV_BIN) + " " + args + " > " + log.string() + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::string text = read(log);
+  fs::remove(log);
+  return text;
+}
+
+TEST(DemvRun, AtRestWithoutGravityTheResidualIsInJoules) {
+  // E0 = 0: no scale to divide by; the line says so in joules instead of max|residual|/E0 = -nan
+  const fs::path out = fresh_dir("at_rest");
+  const std::string text = demv_output("run " + kCase + " --set particles.0.velocity=[0,0,0] --set " +
+                                       "particles.1.velocity=[0,0,0] --set time.steps=10 --out " + out.string());
+  EXPECT_NE(text.find("E0 = 0 J, max|residual| = 0.000e+00 J (E0 = 0), lost_at_separation = 0.000e+00 J"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  EXPECT_EQ(text.find("warning"), std::string::npos) << text;
+  fs::remove_all(out);
+}
+
 TEST(DemvRun, BadInputWritesNothing) {
   const fs::path out = fresh_dir("bad");
   EXPECT_NE(demv("run " + kCase + " --set contact.restitution=2 --out " + out.string()), 0);
