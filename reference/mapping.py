@@ -52,6 +52,17 @@ def refuse_domain(code, case) -> None:
     if isinstance(case.case, dict) and case.case.get("domain") is not None:
         raise HarnessError(f"the {code} adapter does not map a domain (box, periodic axes): the case sets "
                            "domain; run it with --code native")
+    refuse_moving_walls(code, case)
+
+
+def refuse_moving_walls(code, case) -> None:
+    """Moving walls (walls[k].velocity) are native only for now: the adapters would map a belt to
+    `fix wall/gran ... shear` and a normal motion to LAMMPS `wiggle` or LIGGGHTS `fix move/mesh`, and the
+    replay would book the codes' wall work; not written yet."""
+    moving = [w.index for w in case.walls if any(float(c) != 0.0 for c in w.velocity)]
+    if moving:
+        raise HarnessError(f"the {code} adapter does not map a moving wall yet: the case sets "
+                           f"walls.{moving[0]}.velocity; run it with --code native")
 
 
 def check_offered(code, case) -> registry.Model:

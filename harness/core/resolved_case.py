@@ -41,6 +41,11 @@ class Wall:
     normal: List[float]
     material: int
     rigid: bool = False  # rigid plane: the contact takes the sphere's compliance alone (case.pair(m, RIGID))
+    velocity: List[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])  # m/s: the plane translates
+
+    @property
+    def moving(self):
+        return any(float(c) != 0.0 for c in self.velocity)
 
 
 @dataclass
@@ -135,7 +140,8 @@ def parse_resolved(text: str) -> ResolvedCase:
         Particle(k, p["id"], p["material"], p["radius"], p["mass"], p["position"], p["velocity"], p["angular_velocity"])
         for k, p in enumerate(doc["particles"])
     ]
-    walls = [Wall(k, w["point"], w["normal"], w["material"], bool(w.get("rigid", False)))
+    walls = [Wall(k, w["point"], w["normal"], w["material"], bool(w.get("rigid", False)),
+                  list(w.get("velocity", [0.0, 0.0, 0.0])))
              for k, w in enumerate(doc["walls"])]
     nm = len(materials)
     pairs = [[None] * nm for _ in range(nm)]

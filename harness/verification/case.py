@@ -43,6 +43,8 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
     oracles = load_oracles(case)
     rc = resolve(case, [])
     resolved = rc.raw  # demv resolve's JSON
+    if any(w.moving for w in rc.walls):  # the adapters do not map moving walls yet (reference/mapping.py)
+        codes = tuple(c for c in codes if c == "native")
     specs = case_runs.plan(rc.pair(0, 0), codes, models)
     # a declared replica the plan does not run (liggghts:demv/MODEL: the model through the LIGGGHTS plugin)
     specs += [RunSpec(rep.code, rep.model, plugin=rep.plugin) for rep in oracles.replicas

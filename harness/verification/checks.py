@@ -3,7 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.analysis import analytical
+from harness.analysis import analytical, moving_walls
 from harness.analysis.comparator import relative_error
 from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
@@ -11,7 +11,10 @@ from harness.core import demv
 from harness.core import models as registry
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02,
-                     "stick_tangential_restitution": None}  # None: the error budget of MODEL.md §7.2
+                     "stick_tangential_restitution": None, "belt_rolling": 0.01,
+                     "approaching_wall_restitution": 0.005}  # None: the error budget of MODEL.md §7.2
+#: the oracles of a sphere and a moving plane (moving_wall_checks)
+MOVING_WALL_ORACLES = ("belt_rolling", "approaching_wall_restitution")
 #: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
 RESTITUTION_TOLERANCE = 1e-3
 
@@ -93,6 +96,67 @@ def analytical_checks(name, tol, resolved, label, run):
         checks.append(_rel(name, label, "spin", o["spin_i"], ref["spin"], tol))
     elif name == "stick_tangential_restitution":
         checks += _stick_checks(name, resolved, label, run, o)
+    return checks
+
+
+def _moving_wall(resolved):
+    """The case's one moving wall: (unit normal, velocity) from demv resolve."""
+    moving = [w for w in resolved["walls"] if any(float(c) != 0.0 for c in w.get("velocity", [0, 0, 0]))]
+    if len(moving) != 1:
+        raise ValueError("the moving-wall oracles need exactly one moving wall")
+    n = np.array(moving[0]["normal"], dtype=float)
+    return n / np.linalg.norm(n), np.array(moving[0]["velocity"], dtype=float)
+
+
+def _sphere_mass(resolved):
+    p = resolved["particles"][0]
+    return float(p["mass"]), float(p["radius"]), int(p["id"])
+
+
+def moving_wall_checks(name, tol, resolved, label, run):
+    """belt_rolling and approaching_wall_restitution (harness/analysis/moving_walls.py, MODEL.md §7.8)
+    on a run of one sphere and one moving plane."""
+    n, u_wall = _moving_wall(resolved)
+    mass, radius, pid = _sphere_mass(resolved)
+    traj = run.particle(pid)
+    first, last = traj.iloc[0], traj.iloc[-1]
+    v_end = np.array([last.vx, last.vy, last.vz])
+    w_end = np.array([last.wx, last.wy, last.wz])
+    checks = []
+    if name == "belt_rolling":
+        speed = float(np.linalg.norm(u_wall))
+        along = u_wall / speed
+        ref = moving_walls.belt_rolling(speed)
+        centre = float(v_end @ along)
+        surface = float(-radius * (w_end @ np.cross(n, along)))
+        checks.append(_rel(name, label, "centre_speed", centre, ref["centre_speed"], tol))
+        checks.append(_rel(name, label, "surface_speed", surface, ref["surface_speed"], tol))
+        e = run.summary.get("energy")
+        if e is not None and "work_by_walls" in e:
+            checks.append(_rel(name, label, "work_by_walls_per_mass", float(e["work_by_walls"]) / mass,
+                               ref["work_per_mass"], tol))
+            lost = float(e["diss_friction"]) + float(e["diss_tangential"])
+            checks.append(_rel(name, label, "friction_dissipation_per_mass", lost / mass,
+                               ref["dissipated_per_mass"], tol))
+        else:
+            checks.append(Check(name, label, "work_by_walls", float("nan"), ref["work_per_mass"], tol, False))
+    elif name == "approaching_wall_restitution":
+        e = float(resolved["case"]["contact"]["restitution"])
+        wall_speed = float(u_wall @ n)  # > 0: towards the sphere
+        approach = -float(np.array([first.vx, first.vy, first.vz]) @ n)
+        rebound = float(v_end @ n)
+        relative = (rebound - wall_speed) / (approach + wall_speed)
+        checks.append(Check(name, label, "restitution_in_wall_frame", relative, e, RESTITUTION_TOLERANCE,
+                            abs(relative - e) <= RESTITUTION_TOLERANCE))
+        expected = moving_walls.approaching_wall_rebound(approach, wall_speed, e)
+        checks.append(_rel(name, label, "rebound_speed", rebound, expected, tol))
+        episodes = run.summary.get("contacts") or []
+        if resolved["pairs"][0]["normal"] == "hooke" and episodes and episodes[0].get("end_time") is not None:
+            ep = episodes[0]
+            pair = resolved["pairs"][0]
+            ref = analytical.linear_impact(pair["kn"], mass, pair["beta"], e)
+            checks.append(_rel(name, label, "contact_duration", float(ep["end_time"]) - float(ep["start_time"]),
+                               ref["contact_duration"], tol))
     return checks
 
 
@@ -265,10 +329,13 @@ def evaluate(oracles, resolved, runs, analytical_runs):
             model = registry.parse_run_name(label).model
             if oracles.analytical_models is not None and model not in oracles.analytical_models:
                 continue
-            if name in ("rigid_body_sliding", "stick_tangential_restitution") and \
+            if name in ("rigid_body_sliding", "stick_tangential_restitution", "belt_rolling") and \
                     not registry.model(model).tangential_force:
-                continue  # no tangential force: nothing slides against friction, nothing sticks
-            checks += analytical_checks(name, tol, resolved, label, run)
+                continue  # no tangential force: nothing slides against friction, nothing sticks or rolls
+            if name in MOVING_WALL_ORACLES:
+                checks += moving_wall_checks(name, tol, resolved, label, run)
+            else:
+                checks += analytical_checks(name, tol, resolved, label, run)
     checks += energy_checks(oracles, runs)
     checks += second_law_checks(resolved, runs)
     checks += replica_checks(oracles, runs)

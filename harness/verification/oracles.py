@@ -2,7 +2,7 @@
 
     oracles:
       analytical: [hertz_normal_impact | linear_normal_impact | rigid_body_sliding
-                   | stick_tangential_restitution, ...]
+                   | stick_tangential_restitution | belt_rolling | approaching_wall_restitution, ...]
       analytical_tolerance: 0.005          # relative, default per oracle
       analytical_models: [proposed, ...]   # the models the analytical oracles apply to (default: every one)
       energy_closure: {models: [proposed], max_residual: 1.0e-4}
@@ -26,7 +26,8 @@ import yaml
 from harness.core.errors import HarnessError
 from harness.core.models import REFERENCE_CODES, RunName, parse_run_name
 
-ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding", "stick_tangential_restitution")
+ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding", "stick_tangential_restitution",
+              "belt_rolling", "approaching_wall_restitution")
 DEFAULT_REPLICA_TOLERANCE = 1e-9
 ORACLE_KEYS = ("analytical", "analytical_tolerance", "analytical_models", "energy_closure", "cross_code", "known_deviations")
 DEVIATION_KEYS = ("oracle", "run", "quantity", "reason")

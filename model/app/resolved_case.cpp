@@ -83,6 +83,10 @@ std::string resolved_case_json(const Case& c) {
       j.key("rigid");
       j.boolean(true);
     }
+    if (w.moving()) {
+      j.key("velocity");
+      vec(j, w.velocity);
+    }
     j.end_object();
   }
   j.end_array();

@@ -131,6 +131,7 @@ void RunWriter::on_step(const StepView& view) {
   if (energy_on_ && view.ledger) {
     head(line_);
     for (double t : view.ledger->terms()) put(line_, t);
+    put(line_, view.ledger->work_by_walls);
     put(line_, total);
     put(line_, total - energy_.e0);
     line_ += '\n';
@@ -255,6 +256,8 @@ std::string summary_json(const Case& c, const RunResult& result, const EnergySum
       j.key(std::string(EnergyLedger::kTermNames[k]));
       j.number(terms[k]);
     }
+    j.key("work_by_walls");
+    j.number(l.work_by_walls);
     j.key("total");
     j.number(l.total());
     j.key("residual");

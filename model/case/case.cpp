@@ -44,7 +44,7 @@ const std::vector<std::string> kTopKeys = {"name",  "description", "time",      
 const std::vector<std::string> kTimeKeys = {"dt", "duration", "steps"};
 const std::vector<std::string> kMaterialKeys = {"youngs_modulus", "poisson_ratio", "density"};
 const std::vector<std::string> kParticleKeys = {"id", "material", "radius", "position", "velocity", "angular_velocity"};
-const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material", "rigid"};
+const std::vector<std::string> kWallKeys = {"type", "point", "normal", "material", "rigid", "velocity"};
 const std::vector<std::string> kOutputKeys = {"every", "energy", "contacts", "trajectory", "final"};
 const std::vector<std::string> kNeighborKeys = {"skin"};
 const std::vector<std::string> kDomainKeys = {"lo", "hi", "periodic"};
@@ -350,6 +350,7 @@ void read_walls(const Reader& rd, const YAML::Node& root, Case& c) {
     cw.material = rd.text(ws[k], w, "material", true);
     if (c.material_index(cw.material) < 0) rd.fail(w + ".material", "unknown material '" + cw.material + "'");
     cw.rigid = rd.boolean(ws[k], w, "rigid", false);
+    if (!Reader::is_null(ws[k]["velocity"])) cw.velocity = rd.vector3(ws[k], w, "velocity", true);
     c.walls.push_back(cw);
   }
 }

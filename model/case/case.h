@@ -59,6 +59,7 @@ struct CaseWall {
   Vec3 normal = Vec3::UnitZ();  // unit length after reading
   std::string material;
   bool rigid = false;  // rigid plane: E* = E/(1 - nu^2), G* of the sphere alone (cases/README.md)
+  Vec3 velocity = Vec3::Zero();  // m/s: the plane translates (in its plane: a belt)
 };
 
 struct CaseDomain {

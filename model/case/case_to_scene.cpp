@@ -79,7 +79,7 @@ Scene make_scene(const Case& c) {
   }
   bool any_rigid = false;
   for (const CaseWall& cw : c.walls) {
-    s.walls.push_back(Wall{cw.point, cw.normal, c.material_index(cw.material), cw.rigid});
+    s.walls.push_back(Wall{cw.point, cw.normal, c.material_index(cw.material), cw.rigid, cw.velocity, cw.point});
     any_rigid = any_rigid || cw.rigid;
   }
   if (any_rigid)

@@ -228,7 +228,7 @@ class ContactBook {
   }
   /// The terms book() collected, into the ledger (once per pass, after the contacts).
   void add_pass_terms(bool update_history) {
-    ledger_.add_pass(pass_terms_.size(), [&](std::size_t k) { return pass_terms_[k]; }, update_history, 1);
+    ledger_.add_pass(pass_terms_.size(), [&](std::size_t k) { return pass_terms_[k]; }, update_history, 1, s_.dt);
     pass_terms_.clear();
   }
   /// The ledger state a record carries into its evaluation (zero without the ledger).
@@ -357,6 +357,7 @@ class ContactBook {
     const Vec3 xi = pi.x - back * s_.dt * pi.v;
     if (j < 0) {
       const Wall& w = s_.walls[static_cast<std::size_t>(-j - 1)];
+      if (w.moving()) return pi.radius - (xi - (w.point - back * s_.dt * w.velocity)).dot(w.normal);
       return pi.radius - (xi - w.point).dot(w.normal);
     }
     const Particle& pj = s_.particles[static_cast<std::size_t>(j)];
@@ -383,7 +384,9 @@ class ContactBook {
     const Mask<L> wall = L([&](auto k) { return rec[k]->j < 0 ? 1.0 : 0.0; }) > 0.5;
     const auto pj = [&](const Record& r) -> const Particle& { return ps[r.j < 0 ? r.i : static_cast<std::size_t>(r.j)]; };
     const V3<L> vi = of3([&](const Record& r) { return v3(ps[r.i].v); });
-    const V3<L> vj = select(wall, zero3<L>(), of3([&](const Record& r) { return v3(pj(r).v); }));
+    // a wall's velocity is its surface's (zero at rest: vi - 0 is vi, bit for bit)
+    const V3<L> vj = of3([&](const Record& r) { return r.j < 0 ? v3(s_.walls[static_cast<std::size_t>(-r.j - 1)].velocity)
+                                                                : v3(pj(r).v); });
     const V3<L> vr = vi - vj;
     const V3<L> n3 = of3([](const Record& r) { return r.ls.n; });
     V3<L> wr{};
@@ -418,7 +421,7 @@ class ContactBook {
     const Particle& pi = s_.particles[i];
     const bool wall = j < 0;
     const Particle* pj = wall ? nullptr : &s_.particles[static_cast<std::size_t>(j)];
-    const V3<double> vr = v3(pi.v - (wall ? zero : pj->v));
+    const V3<double> vr = v3(pi.v - (wall ? s_.walls[static_cast<std::size_t>(-j - 1)].velocity : pj->v));
     V3<double> wr{};
     if constexpr (kUseRotation) wr = v3(pv.arm_i * pi.w + (wall ? zero : Vec3(pv.arm_j * pj->w)));
     return (vr - dot(vr, pv.n) * pv.n) - cross(wr, pv.n);

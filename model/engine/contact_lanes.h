@@ -100,7 +100,7 @@ class ContactLanes {
         touching_overlap[t] = touching_overlap[n - 1];
       }
     }
-    PassTerms terms(std::size_t t) const { return {pe_normal[t], pe_tangential[t], coupling[t], friction[t]}; }
+    PassTerms terms(std::size_t t) const { return {pe_normal[t], pe_tangential[t], coupling[t], friction[t], 0.0}; }
     SlipState slip_state(std::size_t t) const { return static_cast<SlipState>(static_cast<int>(state[t])); }
   };
 
@@ -211,7 +211,10 @@ class ContactLanes {
     const V3<L> vi = all_of3([&](std::size_t k) -> const Vec3& { return ps[cand(k).i].v; });
     V3<L> wi = zero, vj = zero, wj = zero;
     if constexpr (kUseRotation) wi = all_of3([&](std::size_t k) -> const Vec3& { return ps[cand(k).i].w; });
-    if constexpr (!Walls) {
+    if constexpr (Walls) {  // a moving wall's surface velocity (at rest: 0, and vi - 0 is vi bit for bit)
+      if (s_.any_moving_wall())
+        vj = all_of3([&](std::size_t k) -> const Vec3& { return s_.walls[static_cast<std::size_t>(-cand(k).j - 1)].velocity; });
+    } else {
       const auto pj = [&](std::size_t k) -> const Particle& { return ps[static_cast<std::size_t>(cand(k).j)]; };
       vj = all_of3([&](std::size_t k) -> const Vec3& { return pj(k).v; });
       if constexpr (kUseRotation) wj = all_of3([&](std::size_t k) -> const Vec3& { return pj(k).w; });

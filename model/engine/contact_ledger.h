@@ -37,8 +37,9 @@
 
 namespace demv {
 
-/// The terms one evaluation adds to the pass's sums: pe_normal, pe_tangential, coupling, friction.
-using PassTerms = std::array<double, 4>;
+/// The terms one evaluation adds to the pass's sums: pe_normal, pe_tangential, coupling, friction,
+/// and the power of a moving wall on the particle, F . v_wall (0 for a pair or a wall at rest).
+using PassTerms = std::array<double, 5>;
 /// One open contact's viscous trapezoids of a step: normal, tangential.
 using ViscousTerms = std::array<double, 2>;
 
@@ -67,7 +68,7 @@ class ContactLedger<false> {
   }
   void begin_pass() {}
   template <class Get>
-  void add_pass(std::size_t, Get&&, bool, int) {}
+  void add_pass(std::size_t, Get&&, bool, int, double) {}
   const EnergyLedger* view() const { return nullptr; }
 };
 
@@ -125,28 +126,36 @@ class ContactLedger<true> {
 
   template <class L>
   DEMV_INLINE static PassTerms pass_terms(const Terms<L>& t, std::size_t k) {
-    return {lane(t.pe_normal, k), lane(t.pe_tangential, k), lane(t.coupling, k), lane(t.friction, k)};
+    return {lane(t.pe_normal, k), lane(t.pe_tangential, k), lane(t.coupling, k), lane(t.friction, k), 0.0};
   }
 
   /// A new force evaluation of every contact starts: the state terms start at zero.
-  void begin_pass() { pass_ = {0.0, 0.0, 0.0, 0.0}; }
+  void begin_pass() { pass_ = {0.0, 0.0}; }
 
   /// The pass's terms of its n evaluations, get(k) in candidate order; coupling and
-  /// friction join the running totals on the steps that advance the history.
+  /// friction join the running totals on the steps that advance the history, and the walls'
+  /// work the trapezoid dt/2 (P(t - dt) + P(t)) of their power (the set-up pass only sets P).
   template <class Get>
-  void add_pass(std::size_t n, Get&& get, bool update_history, int threads) {
-    std::array<double, 4> sums = {0.0, 0.0, ledger_.coupling, ledger_.diss_friction};
+  void add_pass(std::size_t n, Get&& get, bool update_history, int threads, double dt) {
     if (!update_history) {
-      std::array<double, 2> state = {0.0, 0.0};
-      blocked_sum(state, n, [&](std::size_t k) { const PassTerms t = get(k); return std::array<double, 2>{t[0], t[1]}; },
-                  threads, partials2_);
-      pass_ = {state[0], state[1], 0.0, 0.0};
+      std::array<double, 3> state = {0.0, 0.0, 0.0};
+      blocked_sum(state, n,
+                  [&](std::size_t k) {
+                    const PassTerms t = get(k);
+                    return std::array<double, 3>{t[0], t[1], t[4]};
+                  },
+                  threads, partials3_);
+      pass_ = {state[0], state[1]};
+      wall_power_ = state[2];
       return;
     }
-    blocked_sum(sums, n, get, threads, partials4_);
-    pass_ = {sums[0], sums[1], 0.0, 0.0};
+    std::array<double, 5> sums = {0.0, 0.0, ledger_.coupling, ledger_.diss_friction, 0.0};
+    blocked_sum(sums, n, get, threads, partials5_);
+    pass_ = {sums[0], sums[1]};
     ledger_.coupling = sums[2];
     ledger_.diss_friction = sums[3];
+    ledger_.work_by_walls += 0.5 * dt * (wall_power_ + sums[4]);
+    wall_power_ = sums[4];
   }
 
   /// The viscous trapezoids of the open contacts, get(k) in order of first touch (not at set-up).
@@ -182,8 +191,10 @@ class ContactLedger<true> {
 
  private:
   EnergyLedger ledger_;
-  PassTerms pass_{};
-  std::vector<std::array<double, 4>> partials4_;
+  std::array<double, 2> pass_{};  // this pass's pe_normal, pe_tangential
+  double wall_power_ = 0.0;       // the walls' power at the last pass
+  std::vector<std::array<double, 5>> partials5_;
+  std::vector<std::array<double, 3>> partials3_;
   std::vector<std::array<double, 2>> partials2_;
 };
 

@@ -52,6 +52,16 @@ class NeighborList {
     return domain.nearest(x - x_built_[i]).squaredNorm() > limit2;
   }
 
+  /// A wall has moved along its normal by more than half the skin since the last build (a
+  /// particle within skin/2 of its place then and a wall within skin/2 of its own: no contact is
+  /// missed); true before the first build.
+  bool walls_moved_beyond_half_skin(const Scene& s) const {
+    if (!built_) return true;
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+      if (std::fabs((s.walls[w].point - wall_points_built_[w]).dot(s.walls[w].normal)) > 0.5 * skin_) return true;
+    return false;
+  }
+
   const std::vector<std::pair<std::size_t, std::size_t>>& pairs() const { return pairs_; }
   /// (particle, wall) candidates, by particle then wall.
   const std::vector<std::pair<std::size_t, std::size_t>>& wall_pairs() const { return wall_pairs_; }
@@ -143,6 +153,8 @@ class NeighborList {
     std::sort(pairs_.begin(), pairs_.end());
     if (few_cells) pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
     wall_pairs_.clear();
+    wall_points_built_.resize(s.walls.size());
+    for (std::size_t w = 0; w < s.walls.size(); ++w) wall_points_built_[w] = s.walls[w].point;
     for (std::size_t i = 0; i < ps.size(); ++i)
       for (std::size_t w = 0; w < s.walls.size(); ++w)
         if ((ps[i].x - s.walls[w].point).dot(s.walls[w].normal) < ps[i].radius + skin_) wall_pairs_.emplace_back(i, w);
@@ -152,6 +164,7 @@ class NeighborList {
   bool built_ = false;
   long builds_ = 0;
   std::vector<Vec3> x_built_;
+  std::vector<Vec3> wall_points_built_;
   std::vector<std::pair<std::size_t, std::size_t>> pairs_;
   std::vector<std::pair<std::size_t, std::size_t>> wall_pairs_;
 };

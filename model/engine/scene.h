@@ -31,11 +31,21 @@ struct Particle {
   double inertia() const { return kInertiaFactor * mass * radius * radius; }
 };
 
+/// A plane wall. A moving wall translates at `velocity` (in its plane: a belt): at time t its point is
+/// origin + t velocity (set_time, from the origin each step: no drift), and its contacts take the
+/// surface's velocity as particle j's (MODEL.md §7.8).
 struct Wall {
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::UnitZ();
   int material = 0;
   bool rigid = false;  // rigid plane: the contact takes the sphere's compliance alone (rigid_wall_parameters)
+  Vec3 velocity = Vec3::Zero();  // m/s
+  Vec3 origin = Vec3::Zero();    // the point at t = 0
+
+  bool moving() const { return velocity != Vec3::Zero(); }
+  void set_time(double t) {
+    if (moving()) point = origin + t * velocity;
+  }
 };
 
 struct Scene {
@@ -51,6 +61,16 @@ struct Scene {
   int material_count = 0;
   /// both slots' parameters by material pair, row-major material_count^2
   std::vector<PairParameters> pair_parameters;
+
+  bool any_moving_wall() const {
+    for (const Wall& w : walls)
+      if (w.moving()) return true;
+    return false;
+  }
+  /// Every moving wall's point at time t.
+  void set_wall_time(double t) {
+    for (Wall& w : walls) w.set_time(t);
+  }
 
   const PairParameters& parameters(int mi, int mj) const {
     return pair_parameters[static_cast<std::size_t>(mi) * static_cast<std::size_t>(material_count) +

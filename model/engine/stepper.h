@@ -132,7 +132,8 @@ class Stepper {
  public:
   Stepper(Scene& scene, const T& model)
       : s_(scene), model_(model), book_(scene), lanes_(scene, model), neighbors_(scene.skin),
-        threads_(std::max(1, scene.threads)), batches_(static_cast<std::size_t>(threads_)) {}
+        threads_(std::max(1, scene.threads)), batches_(static_cast<std::size_t>(threads_)),
+        moving_walls_(scene.any_moving_wall()) {}
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
@@ -254,7 +255,31 @@ class Stepper {
       moved = moved || neighbors_.moved_beyond_half_skin(static_cast<std::size_t>(k), p.x, s_.domain);
     }
     if (out) throw_left_domain(step);
+    if (moving_walls_) {  // the walls where they are at this step's force time; none may pass a particle
+      s_.set_wall_time(static_cast<double>(step) * s_.dt);
+      check_in_front_of_moving_walls(step);
+      moved = moved || neighbors_.walls_moved_beyond_half_skin(s_);
+    }
     return moved;
+  }
+
+  /// A particle whose centre is behind a moving wall has been passed through: an error naming the
+  /// particle (the first in input order), the wall and the step.
+  void check_in_front_of_moving_walls(long step) const {
+    for (std::size_t w = 0; w < s_.walls.size(); ++w) {
+      const Wall& wall = s_.walls[w];
+      if (!wall.moving()) continue;
+      for (const std::uint32_t m : memory_of_) {
+        const Particle& p = s_.particles[m];
+        const double h = (p.x - wall.point).dot(wall.normal);
+        if (!(h >= 0.0))
+          throw std::runtime_error("particle " + std::to_string(p.id) + " is behind moving wall " +
+                                   std::to_string(w) + " at step " + std::to_string(step) + " (t = " +
+                                   std::to_string(static_cast<double>(step) * s_.dt) + " s): its centre is " +
+                                   std::to_string(-h) + " m behind the plane; the wall moved through it " +
+                                   "(a smaller time.dt, a slower wall or a stiffer contact)");
+      }
+    }
   }
 
   /// The error for the first particle (in input order) outside the bounded axes.
@@ -298,7 +323,7 @@ class Stepper {
     // the ledger's terms, in candidate order (a candidate apart adds none)
     if constexpr (kUseLedger)
       book_.ledger().add_pass(candidates_.size(), [&](std::size_t k) { return touched(k) ? terms_[k] : PassTerms{}; },
-                              update_history, threads_);
+                              update_history, threads_, s_.dt);
   }
 
   /// Opens the record of a candidate at its first touch (its slot, cleared when the record closes).
@@ -335,7 +360,11 @@ class Stepper {
   DEMV_INLINE void keep(const Batch& b, std::size_t t, bool want_samples) {
     const std::size_t k = b.k[t];
     touched_pass_[k] = pass_;
-    if constexpr (kUseLedger) terms_[k] = b.terms(t);
+    if constexpr (kUseLedger) {
+      terms_[k] = b.terms(t);
+      if (moving_walls_ && candidates_[k].j < 0)  // the wall's power on the particle, F . v_wall
+        terms_[k][4] = Vec3(b.fx[t], b.fy[t], b.fz[t]).dot(s_.walls[static_cast<std::size_t>(-candidates_[k].j - 1)].velocity);
+    }
     if (want_samples) {
       const Candidate& c = candidates_[k];
       ContactSample& cs = samples_[k];
@@ -669,6 +698,7 @@ class Stepper {
   std::vector<long> touched_pass_;      // by candidate: the last pass in which it touched
   std::vector<PassTerms> terms_;        // by candidate, this pass: its ledger terms (ledger only)
   std::size_t pair_candidates_ = 0;     // candidates_[0, pair_candidates_) are pairs, the rest walls
+  bool moving_walls_ = false;           // a wall moves: its point each step, its power, its passing check
   std::vector<Outcome> outcome_;        // by Candidate::outcome, this pass: the contacts of shared particles
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
   std::vector<std::size_t> range_start_;      // range r of the threaded pass: [start[r], start[r + 1])

@@ -2,7 +2,10 @@
 //
 //   total = ke_trans + ke_rot + pe_grav + pe_normal + pe_tangential + coupling
 //         + diss_normal + diss_tangential + diss_friction + lost_at_separation
+//         - work_by_walls
 //   residual = total - total(t = 0)
+// work_by_walls is the work moving walls did on the particles (MODEL.md §7.8), by the
+// trapezoidal rule of their power F . v_wall; walls at rest book exactly 0.
 // State terms (ke_*, pe_*) are evaluated from the state at each full step;
 // the others are running sums of physical work (tangential_ledger.h).
 #pragma once
@@ -23,6 +26,7 @@ struct EnergyLedger {
   double diss_tangential = 0.0;
   double diss_friction = 0.0;
   double lost_at_separation = 0.0;
+  double work_by_walls = 0.0;  // energy put in from outside: subtracted from the total
 
   static constexpr std::array<std::string_view, 10> kTermNames = {
       "ke_trans",  "ke_rot",      "pe_grav",         "pe_normal",     "pe_tangential",
@@ -36,7 +40,7 @@ struct EnergyLedger {
   double total() const {
     double t = 0.0;
     for (double v : terms()) t += v;
-    return t;
+    return t - work_by_walls;
   }
 };
 

@@ -45,7 +45,7 @@ TEST(DemvRun, WritesEveryOutputWithTheContractColumns) {
   EXPECT_EQ(first_line(out / "trajectory.csv"), "step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz");
   EXPECT_EQ(first_line(out / "energy.csv"),
             "step,time,ke_trans,ke_rot,pe_grav,pe_normal,pe_tangential,coupling,diss_normal,diss_tangential,"
-            "diss_friction,lost_at_separation,total,residual");
+            "diss_friction,lost_at_separation,work_by_walls,total,residual");
   EXPECT_EQ(first_line(out / "contacts.csv"), "step,time,i,j,overlap,fn,ftx,fty,ftz,fex,fey,fez,lambda,state");
   const std::string summary = read(out / "summary.json");
   for (const char* key : {"\"case\"", "\"model\":\"proposed\"", "\"dt\"", "\"steps\":900", "\"wall_seconds\"",
@@ -85,6 +85,19 @@ TEST(DemvRun, AtRestWithoutGravityTheResidualIsInJoules) {
       << text;
   EXPECT_EQ(text.find("nan"), std::string::npos) << text;
   EXPECT_EQ(text.find("warning"), std::string::npos) << text;
+  fs::remove_all(out);
+}
+
+TEST(DemvRun, AWallThatPassesAParticleIsAnErrorNamingBoth) {
+  // a plane moving at 1000 m/s through a soft sphere: no silent pass-through
+  const fs::path out = fresh_dir("passed");
+  const fs::path log = fresh_dir("passed_log");
+  const std::string cmd = std::string(DEMV_BIN) + " run " + DEMV_SOURCE_DIR + "/cases/approaching_wall_hooke.yaml" +
+                          " --set walls.0.velocity=[0,0,1000] --out " + out.string() + " > " + log.string() + " 2>&1";
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  const std::string text = read(log);
+  EXPECT_NE(text.find("particle 1 is behind moving wall 0 at step 3"), std::string::npos) << text;
+  fs::remove(log);
   fs::remove_all(out);
 }
 
