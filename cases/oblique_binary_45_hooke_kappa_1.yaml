@@ -14,7 +14,7 @@ particles:
   - {id: 1, material: glass, radius: 0.001, position: [-0.0007078138879677341, 0, -0.000707813887967734], velocity: [0.5, 0, 0], angular_velocity: [0, 0, 0]}
   - {id: 2, material: glass, radius: 0.001, position: [0.0007078138879677341, 0, 0.000707813887967734], velocity: [-0.5, 0, 0], angular_velocity: [0, 0, 0]}
 oracles:
-  energy_closure: {models: [proposed, incremental_rescale], max_residual: 0.0001}
+  energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
     replicas: [liggghts:liggghts_history, lammps:lammps_linear_history]

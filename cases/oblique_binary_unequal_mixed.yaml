@@ -13,7 +13,7 @@ particles:
   - {id: 1, material: glass, radius: 0.001, position: [0, 0, 0], velocity: [0.35355339059327373, 0, 0.3535533905932738], angular_velocity: [0, 0, 0]}
   - {id: 2, material: steel, radius: 0.0005, position: [0, 0, 0.001501], velocity: [-0.35355339059327373, 0, -0.3535533905932738], angular_velocity: [0, 0, 0]}
 oracles:
-  energy_closure: {models: [proposed, incremental_rescale], max_residual: 0.0001}
+  energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
     replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, lammps:lammps_mindlin_rescale, lammps:lammps_mindlin_force, lammps:lammps_mindlin_rescale_force]

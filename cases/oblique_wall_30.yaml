@@ -13,7 +13,7 @@ particles:
 walls:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: glass}
 oracles:
-  energy_closure: {models: [proposed, incremental_rescale], max_residual: 0.0001}
+  energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
     replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, lammps:lammps_mindlin_rescale, lammps:lammps_mindlin_force, lammps:lammps_mindlin_rescale_force]

@@ -22,7 +22,7 @@ particles:
 oracles:
   analytical: [stick_tangential_restitution]   # not linear_normal_impact: the normal turns (e_n off by ~1e-3)
   analytical_models: [proposed, incremental_rescale, liggghts_history, lammps_linear_history]
-  energy_closure: {models: [proposed, incremental_rescale], max_residual: 0.0001}
+  energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
     replicas: [liggghts:liggghts_history, lammps:lammps_linear_history]

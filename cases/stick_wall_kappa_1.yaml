@@ -23,7 +23,7 @@ walls:
 oracles:
   analytical: [linear_normal_impact, stick_tangential_restitution]
   analytical_models: [proposed, incremental_rescale, liggghts_history, lammps_linear_history]
-  energy_closure: {models: [proposed, incremental_rescale], max_residual: 0.0001}
+  energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
     replicas: [liggghts:liggghts_history, lammps:lammps_linear_history]

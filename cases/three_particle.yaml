@@ -13,7 +13,7 @@ particles:
   - {id: 2, material: glass, radius: 1.0e-3, position: [0, 0, 0]}
   - {id: 3, material: glass, radius: 1.0e-3, position: [1.9575517873098532e-3, 0.3e-3, 0.3e-3], velocity: [-0.6, 0, 0]}
 oracles:
-  energy_closure: {models: [proposed, incremental_rescale], max_residual: 0.0001}
+  energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
     replicas: [liggghts:liggghts_history, lammps:lammps_mindlin, lammps:lammps_mindlin_rescale, lammps:lammps_mindlin_force, lammps:lammps_mindlin_rescale_force]

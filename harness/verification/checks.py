@@ -44,7 +44,8 @@ class Check:
         if self.known_deviation:
             t += f" [{self.known_deviation}]"
             if self.passed:
-                t += " -- no longer deviates: remove it from oracles.known_deviations"
+                where = "energy_closure.except" if self.oracle == "energy_closure" else "known_deviations"
+                t += f" -- no longer deviates: remove it from oracles.{where}"
         return t
 
 
@@ -119,17 +120,25 @@ def _stick_checks(name, resolved, label, run, o):
 
 
 def energy_checks(oracles, runs):
+    """The energy-closure oracle (oracles.py): max |residual| / |E0| of the native run of every model whose
+    registry entry closes the ledger, at most the case's max_residual. A model the case did not run (a
+    --models or --codes choice) is not checked; a run that failed fails its check. The case's exceptions
+    are checked too and carry their reason, as known deviations do (one that passes fails the case)."""
     out = []
-    for model in oracles.energy_models:
+    for model in oracles.energy_models(registry.models()):
         label = f"native:{model}"
-        run = runs.get(label)
-        if run is None or isinstance(run, str):
-            out.append(Check("energy_closure", label, "run", 0.0, 1.0, 0.0, False))
+        if label not in runs:
             continue
-        e = run.summary["energy"]
-        value = float(e["max_abs_residual"]) / abs(float(e["E0"]))
-        out.append(Check("energy_closure", label, "max_abs_residual_over_E0", value, 0.0, oracles.max_residual,
-                         value <= oracles.max_residual))
+        run = runs[label]
+        if isinstance(run, str):
+            c = Check("energy_closure", label, "run", 0.0, 1.0, 0.0, False)
+        else:
+            e = run.summary["energy"]
+            value = float(e["max_abs_residual"]) / abs(float(e["E0"]))
+            c = Check("energy_closure", label, "max_abs_residual_over_E0", value, 0.0, oracles.max_residual,
+                      value <= oracles.max_residual)
+        c.known_deviation = oracles.energy_exceptions.get(model, "")
+        out.append(c)
     return out
 
 
