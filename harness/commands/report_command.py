@@ -77,9 +77,11 @@ CAPTIONS = {
                     "hides under its code's curve; the models part in the tangential components during contact.",
     "residual": "|residual| / E0 on a log axis: the energy a run creates or loses without a booked mechanism "
                 "(model/MODEL.md §5, the energy ledger). About 1e-16 is round-off; a closing model stays orders "
-                "below the stock models' percent-level jump at separation. Runs without a ledger are absent.",
+                "below the stock models' percent-level jump at separation. Runs without a ledger are absent. A "
+                "panel per group of runs: first the subject and the reference codes' stock models, then the rest.",
     "friction_limit": "|F_t| of the first contact against time; dotted, in the same colour: that model's "
-                      "friction limit. Where the solid curve meets the dotted one, the contact slides.",
+                      "friction limit. Where the solid curve meets the dotted one, the contact slides. A panel per "
+                      "group of runs, as in the residual figure.",
 }
 
 

@@ -9,7 +9,13 @@ reads DIR/<family>/{table.csv, oracles.csv, departures.csv, family.json, curves/
 (PNG, matplotlib Agg) and returns the HTML of eight <section id="chung-ooi-test-N"> blocks: the paper's
 digitised curves (and the Kharaz 2001 experiment, test 4; FEM, test 5), every code and model of the
 families, the theory curves of MODEL.md §8, axes in the paper's normalisations and units, the legend
-outside the data; then the oracle results and the departures from the paper. A test without output gets
+outside the data; then the oracle results and the departures from the paper.
+
+A figure has a row of the test's panels per family (material) and group of runs, with one legend a row of
+at most plots.MAX_LEGEND_ENTRIES entries, the theory and the paper's series included: the first group holds
+the runs a reader compares (plots.prominence, from the registry: the subject, its first model, and the models
+a reference code offers as stock, with a keyword in one), the groups after it the rest, the same groups for
+every family. A run's colour is its model's place in its group (plots.group_style). A test without output gets
 a section saying so. `sections_markdown(...)` (same arguments) gives the same sections as markdown for
 report.md (headings "## Test N: ...", the figure link, one table per test).
 
@@ -31,7 +37,7 @@ import pandas as pd  # noqa: E402
 from harness.analysis import paper_departure  # noqa: E402
 from harness.core import family as family_file  # noqa: E402
 from harness.core import paths  # noqa: E402
-from harness.report.plots import style  # noqa: E402
+from harness.report.plots import MAX_LEGEND_ENTRIES, group_style, prominent, run_groups  # noqa: E402
 from harness.verification import chung_ooi_theory as theory  # noqa: E402
 
 DATA = paths.REPO / "cases" / "chung_ooi" / "data"
@@ -91,41 +97,85 @@ def _families(root: Path):
     return out
 
 
-def _legend(fig, axes):
+def _legend(ax_row):
+    """One legend for a row of panels, right of its last one (outside the data): every label once."""
     handles, labels = [], []
-    for ax in np.atleast_1d(axes).flat:
+    for ax in ax_row:
         for h, l in zip(*ax.get_legend_handles_labels()):
             if l not in labels:
                 handles.append(h)
                 labels.append(l)
-    fig.legend(handles, labels, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=7, frameon=False)
+    if handles:
+        ax_row[-1].legend(handles, labels, loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=7,
+                          frameon=False)
 
 
-def _paper_points(ax, fam_list, x, y, seen):
-    """The digitised series of the families' paper entries whose table columns are (x, y)."""
-    k = 0
-    for fam, *_ in fam_list:
-        for c in fam.paper:
-            if c.x != x or c.y != y:
-                continue
-            key = (c.file.name, c.series)
-            if key in seen:
-                continue
-            seen.add(key)
-            xp, yp = paper_departure.read_series(c)
-            label = f"{c.series}" + (f" (graph {c.graph})" if c.graph else "")
-            ax.plot(xp, yp, ls="none", marker=MARKERS[k % len(MARKERS)], ms=5, mfc="none",
-                    color="black" if c.kind == "paper" else ("tab:red" if c.kind == "experiment" else "tab:brown"),
-                    label=label, zorder=5)
-            k += 1
+def _paper_label(c):
+    return f"{c.series}" + (f" (graph {c.graph})" if c.graph else "")
 
 
-def _runs(ax, fam, table, x, y, ls_by_family):
-    for k, ((code, model), g) in enumerate(table.groupby(["code", "model"], sort=False)):
-        g = g.sort_values(x)
-        st = style(k, f"{code}:{model}")
-        ax.plot(g[x], g[y], marker=".", ms=3, ls=st["ls"], lw=st["lw"], color=st["color"],
-                label=f"{code}:{model}" + ls_by_family[1], alpha=ls_by_family[0])
+def _paper_points(ax, fam, x, y):
+    """The digitised series of the family's paper entries whose table columns are (x, y)."""
+    for k, c in enumerate(c for c in fam.paper if c.x == x and c.y == y):
+        xp, yp = paper_departure.read_series(c)
+        ax.plot(xp, yp, ls="none", marker=MARKERS[k % len(MARKERS)], ms=5, mfc="none",
+                color="black" if c.kind == "paper" else ("tab:red" if c.kind == "experiment" else "tab:brown"),
+                label=_paper_label(c), zorder=5)
+
+
+def _theory_label(test):
+    return "theory (rigid body, MODEL.md §8.4)" if test in (4, 5, 6, 8) else "theory (MODEL.md §8)"
+
+
+def _references(test, fam):
+    """The legend entries a row of the family's panels has besides its runs: the theory, the paper's series."""
+    if test in (1, 2):
+        return {"Hertz theory"} | {c.series for c in fam.paper if c.x in ("overlap_um", "time_us") or c.value}
+    xy = {(x, y) for x, y, *_ in PANELS[test]}
+    return {_theory_label(test)} | {_paper_label(c) for c in fam.paper if (c.x, c.y) in xy}
+
+
+def _rows(test, fams, labels_of):
+    """The figure's rows, [(family entry, group, title)]: one per family and group of runs (plots.run_groups:
+    the subject and the stock references first, at most MAX_LEGEND_ENTRIES legend entries a row with the
+    references), the groups the same for every family, group by group."""
+    references = max((len(_references(test, f[0])) for f in fams), default=1)
+    groups = run_groups([label for f in fams for label in labels_of(f)], references)
+    rows = []
+    for k, group in enumerate(groups):
+        if k == 0:
+            later = any(prominent(label) for g in groups[1:] for label in g)
+            what = ("the subject and the reference codes' stock models" + (" (the rest of them below)" if later else "")
+                    + (", then the first of the others" if not all(prominent(label) for label in group) else ""))
+        else:
+            what = f"further models ({k + 1} of {len(groups)})"
+        rows += [(f, group, f"{f[0].material}: {what}" if f[0].material else what) for f in fams]
+    return rows
+
+
+def _table_labels(f):
+    table = f[2]
+    return [] if table.empty else [f"{c}:{m}" for c, m in dict.fromkeys(zip(table.code, table.model))]
+
+
+def _curve_files(f):
+    d = f[1] / "curves"
+    return sorted(d.glob("*.csv")) if d.exists() else []
+
+
+def _curve_label(cf):
+    code, model = cf.stem.split("__")[:2]
+    return f"{code}:{model}"
+
+
+def _runs(ax, table, x, y, group):
+    if table.empty:
+        return
+    by_label = {f"{code}:{model}": g for (code, model), g in table.groupby(["code", "model"], sort=False)}
+    for label in (label for label in group if label in by_label):
+        g = by_label[label].sort_values(x)
+        st = group_style(label, group)
+        ax.plot(g[x], g[y], marker=".", ms=3, ls=st["ls"], lw=st["lw"], color=st["color"], label=label)
 
 
 def _theory_curve(fam, x, y):
@@ -176,77 +226,78 @@ def _hertz_curves(fam):
 
 
 def _figure_hertz(test, fams, path):
-    panels = [("overlap_um", "overlap δ (µm)" + (" (total approach)" if test == 1 else " (sphere displacement)")),
-              ("time_us", "time from first contact (µs)")]
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    seen = set()
-    for fi, (fam, d, table, *_rest) in enumerate(fams):
-        alpha, suffix = (1.0, f" [{fam.material}]")
+    return _save(_draw_hertz(test, fams), path)
+
+
+def _draw_hertz(test, fams):
+    """Tests 1, 2: force against overlap and against time, a row per family and group of runs."""
+    xlabels = ["overlap δ (µm)" + (" (total approach)" if test == 1 else " (sphere displacement)"),
+               "time from first contact (µs)"]
+    rows = _rows(test, fams, lambda f: [_curve_label(cf) for cf in _curve_files(f)])
+    fig, axes = plt.subplots(len(rows), 2, figsize=(11, 4.2 * len(rows)), squeeze=False)
+    for ax_row, ((fam, d, *_rest), group, title) in zip(axes, rows):
         t, dl, f = _hertz_curves(fam)
         loading = slice(0, int(np.argmax(dl)) + 1)
-        axes[0].plot(dl[loading], f[loading], color="grey", lw=3, alpha=0.5, label=f"Hertz theory [{fam.material}]")
-        axes[1].plot(t, f, color="grey", lw=3, alpha=0.5)
-        for k, cf in enumerate(sorted((d / "curves").glob("*.csv")) if (d / "curves").exists() else []):
-            code, model = cf.stem.split("__")[:2]
-            cur = pd.read_csv(cf)
-            st = style(k, f"{code}:{model}")
-            kw = dict(color=st["color"], ls=st["ls"], lw=st["lw"], label=f"{code}:{model}")
-            axes[0].plot(cur.overlap_um, cur.normal_force_kN, **kw)
-            axes[1].plot(cur.time_us, cur.normal_force_kN, **kw)
+        ax_row[0].plot(dl[loading], f[loading], color="grey", lw=3, alpha=0.5, label="Hertz theory")
+        ax_row[1].plot(t, f, color="grey", lw=3, alpha=0.5)
+        files = {_curve_label(cf): cf for cf in _curve_files((fam, d))}
+        for label in (label for label in group if label in files):
+            cur = pd.read_csv(files[label])
+            st = group_style(label, group)
+            kw = dict(color=st["color"], ls=st["ls"], lw=st["lw"], label=label)
+            ax_row[0].plot(cur.overlap_um, cur.normal_force_kN, **kw)
+            ax_row[1].plot(cur.time_us, cur.normal_force_kN, **kw)
         for c in fam.paper:
             if c.x in ("overlap_um", "time_us"):
                 xp, yp = paper_departure.read_series(c)
-                ax = axes[0] if c.x == "overlap_um" else axes[1]
+                ax = ax_row[0] if c.x == "overlap_um" else ax_row[1]
                 ax.plot(xp, yp, "ko", mfc="none", ms=5, label=c.series, zorder=5)
             elif c.value:
                 ref = pd.read_csv(c.file)
                 ref = ref[ref["material"] == fam.material]
                 if not ref.empty:
-                    for ax in axes:
-                        ax.axhline(float(ref[c.value].iloc[0]) * 1e-3, color="k", ls=":", lw=1,
-                                   label=f"{c.series} [{fam.material}]")
-    axes[0].set_xlabel(panels[0][1])
-    axes[1].set_xlabel(panels[1][1])
-    for ax in axes:
-        ax.set_ylabel("normal contact force (kN)")
-        ax.grid(alpha=0.3)
-    _legend(fig, axes)
-    fig.tight_layout()
-    fig.savefig(path, dpi=DPI, bbox_inches="tight")
-    plt.close(fig)
+                    for ax in ax_row:
+                        ax.axhline(float(ref[c.value].iloc[0]) * 1e-3, color="k", ls=":", lw=1, label=c.series)
+        for ax, xl in zip(ax_row, xlabels):
+            ax.set_xlabel(xl)
+            ax.set_ylabel("normal contact force (kN)")
+            ax.grid(alpha=0.3)
+        ax_row[0].set_title(title, fontsize=9, loc="left")
+        _legend(ax_row)
+    return fig
 
 
 def _figure_panels(test, fams, path):
+    return _save(_draw_panels(test, fams), path)
+
+
+def _draw_panels(test, fams):
+    """Tests 3-8: the test's panels (PANELS) side by side, a row per family and group of runs."""
     panels = PANELS[test]
     ncols = len(panels)
-    nrows = len(fams) if test in (6, 8) else 1
-    fig, axes = plt.subplots(nrows, ncols, figsize=(5.2 * ncols, 4.0 * nrows), squeeze=False)
-    for row in range(nrows):
-        group = [fams[row]] if nrows > 1 else fams
+    rows = _rows(test, fams, _table_labels)
+    fig, axes = plt.subplots(len(rows), ncols, figsize=(5.2 * ncols, 4.0 * len(rows)), squeeze=False)
+    for ax_row, ((fam, d, table, *_rest), group, title) in zip(axes, rows):
         for col, (x, y, xl, yl) in enumerate(panels):
-            ax = axes[row][col]
-            seen = set()
-            for fi, (fam, d, table, *_rest) in enumerate(group):
-                if table.empty:
-                    continue
-                suffix = f" [{fam.material}]" if len(group) > 1 else ""
-                _runs(ax, fam, table, x, y, (1.0 if fi == 0 else 0.55, suffix))
-                tx, ty = _theory_curve(fam, x, y)
-                ax.plot(tx, ty, color="grey", lw=3, alpha=0.45, zorder=0,
-                        label="theory (rigid body, MODEL.md §8.4)" + suffix if test in (4, 5, 6, 8)
-                        else "theory (MODEL.md §8)" + suffix)
-            _paper_points(ax, group, x, y, seen)
+            ax = ax_row[col]
+            _runs(ax, table, x, y, group)
+            tx, ty = _theory_curve(fam, x, y)
+            ax.plot(tx, ty, color="grey", lw=3, alpha=0.45, zorder=0, label=_theory_label(test))
+            _paper_points(ax, fam, x, y)
             ax.set_xlabel(xl)
             ax.set_ylabel(yl)
             ax.grid(alpha=0.3)
-            if nrows > 1:
-                ax.set_title(group[0][0].material, fontsize=9)
             if test in (6, 8) and col == 0:
                 ax.set_xscale("log")  # x = 2.1 / tan(theta) spans 0.18-24 over 5-85 degrees
             if test in (6, 8) and col == 1:
                 ax.set_xlim(0, 8)
                 ax.set_ylim(-4, 12)
-    _legend(fig, axes)
+        ax_row[0].set_title(title, fontsize=9, loc="left")
+        _legend(ax_row)
+    return fig
+
+
+def _save(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=DPI, bbox_inches="tight")
     plt.close(fig)
@@ -316,8 +367,10 @@ def section_html(test, fams, figure_dir: Path, figure_href: str):
         parts.append("<p>" + html.escape("; ".join(skipped)) + "</p>")
     parts.append(f'<figure><img src="{figure_href}/{png.name}" alt="{html.escape(title)}"><figcaption>'
                  f"{html.escape(title)}: the paper's digitised curves and, for test 4, the experiment (markers), "
-                 "every code and model of the families (lines), and the theory (black), under the paper's "
-                 "normalisations.</figcaption></figure>")
+                 "every code and model of the families (lines), and the theory (grey), under the paper's "
+                 "normalisations. A row per material and group of models: first the subject and the reference "
+                 "codes' stock models, then the others, at most "
+                 f"{MAX_LEGEND_ENTRIES} legend entries a row.</figcaption></figure>")
     parts.append("<h4>Theory checks (where the theory is exact)</h4>" + _oracle_html(fams))
     parts.append("<h4>Departure from the paper</h4><p>A result, not a check; the digitisation error is "
                  f"{paper_departure.DIGITISATION_ERROR}. Test 8's case A and B are not established "

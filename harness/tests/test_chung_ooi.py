@@ -3,6 +3,7 @@ import math
 import tempfile
 import unittest
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -107,6 +108,107 @@ class ReportSections(unittest.TestCase):
             h = sections_html(Path(d), Path(d) / "fig")
         for k in range(1, 9):
             self.assertIn(f'id="chung-ooi-test-{k}"', h)
+
+
+class ReadableWithManyModels(unittest.TestCase):
+    """The figures of a registry of 12 models (a fixture of `demv models --json`): at most MAX_LEGEND_ENTRIES
+    legend entries a row of panels, the subject and the stock references in the first row."""
+    STOCK = ("proposed", "liggghts_history", "lammps_mindlin", "lammps_mindlin_force", "none")
+
+    def setUp(self):
+        from harness.core import models
+        from harness.tests.test_models import entry, fixture
+        own = [entry(f"own_{k}") for k in range(7)]
+        stock = [entry("proposed", closes=True, offered_by={"liggghts": ["hertz"]}, keywords={"liggghts": "proposed"}),
+                 entry("liggghts_history", offered_by={"liggghts": ["hertz"]}, keywords={"liggghts": "history"}),
+                 entry("lammps_mindlin", offered_by={"lammps": ["hertz"]}, keywords={"lammps": "mindlin"}),
+                 entry("lammps_mindlin_force", offered_by={"lammps": ["hertz"]}, keywords={"lammps": "mindlin/force"}),
+                 entry("none", offered_by={"lammps": ["hertz"]}, keywords={"lammps": "linear_nohistory"})]
+        # the subject first, the stock models between the project's own ones
+        self.saved = models._registry
+        models._registry = models.parse(fixture(stock[0], own[0], stock[1], own[1], own[2], stock[2], own[3], own[4],
+                                                stock[3], own[5], own[6], stock[4]))
+        self.addCleanup(setattr, models, "_registry", self.saved)
+        self.names = models.names()
+        self.dir = tempfile.TemporaryDirectory()
+        self.addCleanup(self.dir.cleanup)
+
+    def write_family(self, name, columns):
+        import pandas as pd
+        d = Path(self.dir.name) / name
+        d.mkdir()
+        rows = [dict({"code": "native", "model": m, "value": v}, **{c: v * (k + 1) for c in columns})
+                for k, m in enumerate(self.names) for v in (10.0, 40.0, 70.0)]
+        pd.DataFrame(rows).to_csv(d / "table.csv", index=False)
+        if name.startswith("test1"):
+            (d / "curves").mkdir()
+            for k, m in enumerate(self.names):
+                pd.DataFrame({"overlap_um": [0, 100, 0], "time_us": [0, 20, 40],
+                              "normal_force_kN": [0, k + 1.0, 0]}).to_csv(d / "curves" / f"native__{m}.csv",
+                                                                            index=False)
+
+    def legends(self, fig):
+        """[(title of the row, legend labels)] of each row of panels."""
+        out = []
+        for ax in fig.axes:
+            if ax.get_legend() is not None:
+                row = [a for a in fig.axes if a.get_subplotspec().rowspan == ax.get_subplotspec().rowspan]
+                out.append((row[0].get_title(loc="left"), [t.get_text() for t in ax.get_legend().get_texts()]))
+        return out
+
+    def check(self, fig, references):
+        import matplotlib.pyplot as plt
+        from harness.report.plots import MAX_LEGEND_ENTRIES
+        legends = self.legends(fig)
+        plt.close(fig)
+        self.assertTrue(legends)
+        shown = set()
+        for title, labels in legends:
+            self.assertLessEqual(len(labels), MAX_LEGEND_ENTRIES, f"{title}: {labels}")
+            runs = [label for label in labels if label.startswith("native:")]
+            shown |= set(runs)
+            self.assertLessEqual(len(labels) - len(runs), references, f"{title}: {labels}")
+        self.assertEqual(shown, {f"native:{m}" for m in self.names})
+        first = [label.split(":")[1] for label in legends[0][1] if label.startswith("native:")]
+        self.assertEqual(first[:len(self.STOCK)], list(self.STOCK)[:len(first)])
+        self.assertGreaterEqual(len(first), 4)
+        return legends
+
+    def test_oblique_impact_panels(self):
+        from harness.report import chung_ooi_section as co
+        for f in ("test4_aluminium_oxide", "test4_aluminium_alloy"):
+            self.write_family(f, ("incidence_deg", "et_centre", "omega_after_paper", "rebound_angle_contact_deg"))
+        fams = co._families(Path(self.dir.name))[4]
+        legends = self.check(co._draw_panels(4, fams), references=3)  # theory, the paper, the experiment
+        self.assertEqual([title.split(":")[0] for title, _ in legends][:2], ["aluminium alloy", "aluminium oxide"])
+
+    def test_case_figures_overlaying_the_models(self):
+        from unittest import mock
+
+        import pandas as pd
+
+        from harness.report import plots
+        runs = []
+        for k, m in enumerate(self.names):
+            energy = pd.DataFrame({"time": [0.0, 1e-6], "total": [1.0, 1.0], "residual": [0.0, 1e-9 * (k + 1)]})
+            contacts = pd.DataFrame({"time": [0.0, 1e-6], "i": [1, 1], "j": [2, 2], "fn": [1.0, 2.0],
+                                     "ftx": [0.1, 0.2], "fty": [0.0, 0.0], "ftz": [0.0, 0.0]})
+            runs.append(SimpleNamespace(label=f"native:{m}", energy=energy, contacts=contacts))
+        for draw in (lambda p: plots.residuals(runs, p),
+                     lambda p: plots.friction_limit(runs, p, {r.label: (lambda fn: fn) for r in runs})):
+            with mock.patch("harness.report.plots.plt.close") as close:
+                draw(Path(self.dir.name) / "f.png")
+            legends = self.legends(close.call_args[0][0])
+            self.assertEqual(len(legends), 2)
+            for _, labels in legends:
+                self.assertLessEqual(len(labels), plots.MAX_LEGEND_ENTRIES)
+            self.assertEqual([label.split(":")[-1] for label in legends[0][1][:5]], list(self.STOCK))
+
+    def test_hertz_panels(self):
+        from harness.report import chung_ooi_section as co
+        self.write_family("test1_glass", ())
+        fams = co._families(Path(self.dir.name))[1]
+        self.check(co._draw_hertz(1, fams), references=2)  # the Hertz theory, the paper's curve
 
 
 if __name__ == "__main__":
