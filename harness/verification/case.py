@@ -3,6 +3,7 @@ their baseline."""
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from harness.core import models as registry
 from harness.core.resolved_case import resolve
 from harness.execution import case_runs
 from harness.execution.execute import RunSpec
@@ -41,6 +42,7 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
              with_baseline=True):
     case = Path(case)
     oracles = load_oracles(case)
+    oracles.energy_models(registry.models())  # an exception the registry refutes is refused before any run
     rc = resolve(case, [])
     resolved = rc.raw  # demv resolve's JSON
     specs = case_runs.plan(rc.pair(0, 0), codes, models)
