@@ -37,9 +37,17 @@ PairParameters pair_parameters(const Case& c, const Material& a, const Material&
   return p;
 }
 
+/// The slots of a wall contact: a pair's, but for tsuji damping, whose alpha LAMMPS' wall fix
+/// evaluates with pow() (tsuji_alpha_wall), the pair style with products (tsuji_alpha_pair).
+PairParameters wall_form(const Case& c, PairParameters p) {
+  if (c.contact.damping == DampingModel::tsuji)
+    p.normal.damping = TsujiDamping{tsuji_alpha_wall(c.contact.damping_coefficient.value_or(0.0))};
+  return p;
+}
+
 /// a sphere of material a against a rigid plane: the plane adds no compliance (MODEL.md §8.1)
 PairParameters rigid_wall_parameters(const Case& c, const Material& a) {
-  PairParameters p = pair_parameters(c, a, a);
+  PairParameters p = wall_form(c, pair_parameters(c, a, a));
   if (c.contact.normal == NormalLaw::hertz) p.normal.elastic = HertzElastic{rigid_plane_youngs_modulus(a)};
   p.tangential.shear_eff = rigid_plane_shear_modulus(a);
   return p;
@@ -84,6 +92,10 @@ Scene make_scene(const Case& c) {
   }
   if (any_rigid)
     for (const CaseMaterial& a : c.materials) s.rigid_wall_parameters.push_back(rigid_wall_parameters(c, a.material));
+  if (!c.walls.empty() && c.contact.damping == DampingModel::tsuji)
+    for (const CaseMaterial& a : c.materials)
+      for (const CaseMaterial& b : c.materials)
+        s.wall_pair_parameters.push_back(wall_form(c, pair_parameters(c, a.material, b.material)));
   return s;
 }
 

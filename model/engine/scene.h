@@ -82,8 +82,16 @@ struct Scene {
   std::vector<PairParameters> rigid_wall_parameters;
 
   /// the parameters of a sphere of material mi touching wall w
+  /// both slots' parameters of a sphere of material mi against a wall of material mj, by material
+  /// pair as pair_parameters, where a wall's differ from a pair's (tsuji damping: LAMMPS' wall fix
+  /// evaluates alpha with pow(), the pair style with products: normal_damping.h); empty: the pairs'
+  std::vector<PairParameters> wall_pair_parameters;
+
   const PairParameters& wall_parameters(int mi, const Wall& w) const {
-    return w.rigid ? rigid_wall_parameters[static_cast<std::size_t>(mi)] : parameters(mi, w.material);
+    if (w.rigid) return rigid_wall_parameters[static_cast<std::size_t>(mi)];
+    if (wall_pair_parameters.empty()) return parameters(mi, w.material);
+    return wall_pair_parameters[static_cast<std::size_t>(mi) * static_cast<std::size_t>(material_count) +
+                                static_cast<std::size_t>(w.material)];
   }
 };
 
