@@ -4,9 +4,11 @@ Hertz normal impact, relative normal speed v0:
     delta_max = (15 m* v0^2 / (16 E* sqrt(R*)))^(2/5)
     F_max     = 4/3 E* sqrt(R*) delta_max^(3/2)
     t_c       = 2.868 (m*^2 / (R* E*^2 v0))^(1/5)
-Linear spring-dashpot:
-    t_c = pi / sqrt(k_n/m* - (gamma_n / (2 m*))^2), gamma_n = -2 beta sqrt(m* k_n), restitution e
-    (beta = ln e / sqrt(ln^2 e + pi^2), the pair's, from `demv resolve`)
+Linear spring-dashpot, gamma_n constant, the contact ended where the overlap returns to zero (MODEL.md §7.1):
+    omega_d = sqrt(k_n/m* - (gamma_n / (2 m*))^2),  t_c = pi / omega_d,  e = exp(-pi gamma_n / (2 m* omega_d))
+    liggghts damping: gamma_n = -2 beta sqrt(m* k_n), restitution e exactly
+    (beta = ln e / sqrt(ln^2 e + pi^2), the pair's, from `demv resolve`);
+    tsuji, mass_velocity, velocity: gamma_n the kernel's (`demv law`), constant with hooke
 Rigid-body oblique impact on a plane in gross sliding:
     v_t' = v_t - mu (1 + e) v_n,  w' = w + 5/2 mu (1 + e) v_n / R
     sliding throughout when tan(theta) > 7/2 mu (1 + e) (theta from the normal)
@@ -17,10 +19,12 @@ Stick throughout, linear law, e = 1 (MODEL.md §7.2), from the case's raw parame
 Time-step limits:
     Rayleigh dt_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu))
 
-What the kernel computes is asked of it: R*, m* (`demv law` effective, effective_pair), beta (`demv resolve`).
+What the kernel computes is asked of it: R*, m* (`demv law` effective, effective_pair), beta (`demv resolve`),
+the gamma_n of LAMMPS' damping laws (`demv law`: their forms are checked against LAMMPS by the cross_code
+replicas; the oracle checks the dynamics of the impact they damp).
 The formulas that remain here are the analytical references themselves, independent of the kernel on
-purpose (they are what a run is checked against): the Hertz impact, the linear spring-dashpot (its damping
--2 beta sqrt(m* k_n) included), rigid-body sliding, the stick oscillator of §7.2 (which takes the masses,
+purpose (they are what a run is checked against): the Hertz impact, the linear spring-dashpot (the liggghts
+damping -2 beta sqrt(m* k_n) included), rigid-body sliding, the stick oscillator of §7.2 (which takes the masses,
 m* and m_t from the raw case, not from `demv resolve`, so that a wrong mass in the kernel's case reading
 shows), its error budget and the Rayleigh time step. harness/verification/chung_ooi_theory.py is another
 such independent oracle.
@@ -28,6 +32,7 @@ such independent oracle.
 import math
 
 from harness.core import demv
+from harness.core.errors import HarnessError
 
 #: t_c = HERTZ_CONTACT_TIME_FACTOR (m*^2 / (R* E*^2 v0))^(1/5); 2.868 = 2.94328 (15/16)^(2/5)
 HERTZ_CONTACT_TIME_FACTOR = 2.868
@@ -66,13 +71,43 @@ def hertz_impact(r_eff, m_eff, e_eff, v0):
 
 
 def linear_impact(kn, m_eff, beta, e):
-    """The linear spring-dashpot's contact time and restitution; beta: the pair's (`demv resolve`) for the
-    restitution e."""
-    gamma = -2.0 * beta * math.sqrt(m_eff * kn)
-    return {
-        "contact_duration": math.pi / math.sqrt(kn / m_eff - (gamma / (2.0 * m_eff)) ** 2),
-        "normal_restitution": e,
-    }
+    """The linear spring-dashpot's contact time and restitution with liggghts damping; beta: the pair's
+    (`demv resolve`) for the restitution e."""
+    out = spring_dashpot_impact(kn, m_eff, -2.0 * beta * math.sqrt(m_eff * kn))
+    out["normal_restitution"] = e  # the design value: exp(-pi zeta / sqrt(1 - zeta^2)) with zeta = -beta
+    return out
+
+
+def spring_dashpot_impact(kn, m_eff, gamma):
+    """Head-on impact of the linear spring-dashpot m* delta'' = -k_n delta - gamma delta' with a constant
+    gamma >= 0, the contact ended where the overlap returns to zero (MODEL.md §7.1): contact time
+    pi / omega_d and restitution exp(-pi gamma / (2 m* omega_d)) = exp(-pi zeta / sqrt(1 - zeta^2)),
+    zeta = gamma / (2 sqrt(k_n m*)). An overdamped pair (zeta >= 1) has no rebound: a HarnessError."""
+    omega_d_sq = kn / m_eff - (gamma / (2.0 * m_eff)) ** 2
+    if not omega_d_sq > 0.0:
+        raise HarnessError(f"linear spring-dashpot with k_n = {kn!r}, m* = {m_eff!r}, gamma_n = {gamma!r} is "
+                           "critically damped or overdamped (zeta >= 1): the overlap does not return to zero")
+    omega_d = math.sqrt(omega_d_sq)
+    return {"contact_duration": math.pi / omega_d,
+            "normal_restitution": math.exp(-math.pi * gamma / (2.0 * m_eff * omega_d)),
+            "damping_ratio": gamma / (2.0 * math.sqrt(kn * m_eff))}
+
+
+def constant_normal_damping(pair, r_eff, m_eff, max_overlap):
+    """The kernel's gamma_n (`demv law`) for `pair` (a pair object of `demv resolve`) and R*, m*, asked at
+    the overlaps 0, max_overlap/2 and max_overlap; a HarnessError unless it is the same at all three (the
+    closed form of spring_dashpot_impact needs a constant gamma_n: hooke with liggghts, tsuji, mass_velocity
+    or velocity damping; viscoelastic damps with c m* a, a = sqrt(R* delta)) and the law is hooke without
+    limit_force (the clamp ends the contact where the force, not the overlap, returns to zero)."""
+    if pair["normal"] != "hooke" or pair["limit_force"]:
+        raise HarnessError(f"the linear spring-dashpot oracle needs normal: hooke and limit_force: false (the "
+                           f"case has {pair['normal']}, limit_force {str(pair['limit_force']).lower()})")
+    overlaps = (0.0, 0.5 * max_overlap, max_overlap)
+    gammas = [r.gamma_n for r in demv.normal_law(pair, [(d, r_eff, m_eff, 0.0) for d in overlaps])]
+    if max(gammas) != min(gammas):
+        raise HarnessError(f"the linear spring-dashpot oracle needs a gamma_n that does not depend on the overlap; "
+                           f"damping {pair['damping']} gives {gammas!r} at overlaps {list(overlaps)!r}")
+    return gammas[0]
 
 
 def rigid_sliding(vn, vt, mu, e, radius):

@@ -78,7 +78,11 @@ def analytical_checks(name, tol, resolved, label, run):
         for q in ("max_overlap", "max_normal_force", "contact_duration"):
             checks.append(_rel(name, label, q, o[q], ref[q], tol))
     elif name == "linear_normal_impact":
-        ref = analytical.linear_impact(pair["kn"], m_eff, pair["beta"], resolved["case"]["contact"]["restitution"])
+        if pair["damping"] == "liggghts":  # restitution: the case's e, the design value (MODEL.md §7.1)
+            ref = analytical.linear_impact(pair["kn"], m_eff, pair["beta"], resolved["case"]["contact"]["restitution"])
+        else:  # LAMMPS' laws: the closed form with the kernel's gamma_n (constant with hooke: tsuji, *velocity)
+            gamma = analytical.constant_normal_damping(pair, r_eff, m_eff, o["max_overlap"])
+            ref = analytical.spring_dashpot_impact(pair["kn"], m_eff, gamma)
         checks.append(_rel(name, label, "contact_duration", o["contact_duration"], ref["contact_duration"], tol))
         e = ref["normal_restitution"]
         checks.append(Check(name, label, "normal_restitution", o["normal_restitution"], e, RESTITUTION_TOLERANCE,
