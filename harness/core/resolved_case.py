@@ -88,7 +88,7 @@ class ResolvedCase:
     pairs: List[List[PairParameters]]  # [material a][material b]
     friction: float
     gravity: List[float]
-    restitution: float
+    restitution: Optional[float]  # contact.restitution; None with a LAMMPS damping law (the case may not give it)
     damping_coefficient_input: Optional[float] = None  # contact.damping_coefficient as given
     raw: dict = field(default_factory=dict)
     rigid_wall_pairs: List[PairParameters] = field(default_factory=list)  # by particle material
@@ -184,7 +184,7 @@ def parse_resolved(text: str) -> ResolvedCase:
         pairs=pairs,
         friction=doc["friction"],
         gravity=doc["gravity"],
-        restitution=float(contact["restitution"]),
+        restitution=None if contact.get("restitution") is None else float(contact["restitution"]),
         damping_coefficient_input=None if coefficient is None else float(coefficient),
         raw=doc,
         rigid_wall_pairs=rigid_pairs if doc.get("rigid_wall_pairs") else [],
