@@ -126,6 +126,16 @@ struct LedgerSums {
   double pe_normal = 0.0, pe_tangential = 0.0, coupling = 0.0, diss_friction = 0.0, diss_viscous = 0.0;
 };
 
+/// The counters of a contact benchmark: items, time_per_contact (CPU time over the evaluations),
+/// slip_fraction (the evaluations that were not stick).
+void report_per_contact(benchmark::State& state, long slipping) {
+  const double evaluations = static_cast<double>(state.iterations()) * static_cast<double>(kContacts);
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(kContacts));
+  state.counters["time_per_contact"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["slip_fraction"] = evaluations > 0 ? static_cast<double>(slipping) / evaluations : 0.0;
+}
+
 template <class T, bool kLedger>
 void contact_evaluation(benchmark::State& state, T model) {
   const std::vector<ContactSample> contacts = make_contacts();
@@ -175,11 +185,7 @@ void contact_evaluation(benchmark::State& state, T model) {
     benchmark::DoNotOptimize(sums);
     benchmark::ClobberMemory();
   }
-  const double evaluations = static_cast<double>(state.iterations()) * static_cast<double>(kContacts);
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(kContacts));
-  state.counters["time_per_contact"] =
-      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["slip_fraction"] = evaluations > 0 ? static_cast<double>(slipping) / evaluations : 0.0;
+  report_per_contact(state, slipping);
 }
 
 
@@ -261,11 +267,7 @@ void contact_evaluation_lanes(benchmark::State& state, T model) {
     benchmark::DoNotOptimize(sums);
     benchmark::ClobberMemory();
   }
-  const double evaluations = static_cast<double>(state.iterations()) * static_cast<double>(kContacts);
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(kContacts));
-  state.counters["time_per_contact"] =
-      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["slip_fraction"] = evaluations > 0 ? static_cast<double>(slipping) / evaluations : 0.0;
+  report_per_contact(state, slipping);
   state.counters["lanes"] = static_cast<double>(W);
 }
 
