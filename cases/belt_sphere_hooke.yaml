@@ -19,3 +19,6 @@ walls:
 output: {every: 20}
 oracles:
   analytical: [belt_rolling]
+  cross_code:
+    tolerance: 1.0e-9
+    replicas: [liggghts:liggghts_history, lammps:lammps_linear_history]

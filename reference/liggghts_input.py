@@ -13,6 +13,7 @@ the whole history; the converter checks it against the dumped positions (run_ref
 `compute wall/gran/local` is not used: in 3.8.0 it refuses primitive walls.
 """
 from .exact_inputs import num
+from .mapping import wall_shear
 from .input_common import PAIRS_DUMP, TRAJECTORY_COLUMNS, Dialect, axis_plane, command
 from .input_common import script as skeleton
 
@@ -74,8 +75,10 @@ def script(case, mapping) -> str:
     walls = ["# walls: primitive planes, the force of the step stored per atom (store_force)"] if case.walls else []
     for w in case.walls:
         plane = axis_plane(w)
+        shear = wall_shear(w)  # a belt: the plane moves in itself (MODEL.md §7.8)
+        motion = f" shear {shear[0]} {num(shear[1])}" if shear else ""
         walls.append(f"fix {wall_fix_id(w.index)} all wall/gran {model} primitive type {mapping.wall_type[w.index]} "
-                     f"{plane.name} {num(plane.position)} store_force yes {settings}")
+                     f"{plane.name} {num(plane.position)}{motion} store_force yes {settings}")
     h = mapping.history_size
     cols = atom_columns(case, h)
     return skeleton(case, Dialect(

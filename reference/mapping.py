@@ -16,6 +16,7 @@ from typing import List, Optional
 
 from harness.core import models as registry
 from harness.core.errors import HarnessError
+from .input_common import axis_plane
 
 #: the notes of a reference run, in its folder (run_reference.py)
 MAPPING_FILE = "mapping.md"
@@ -55,14 +56,38 @@ def refuse_domain(code, case) -> None:
     refuse_moving_walls(code, case)
 
 
+def wall_shear(wall):
+    """(axis letter, speed) of a belt the codes express as `fix wall/gran ... shear DIM V` (LAMMPS and
+    LIGGGHTS: a primitive plane moving in its own plane along one axis), None for a wall at rest; a
+    HarnessError for a motion they cannot express."""
+    v = [float(c) for c in wall.velocity]
+    if not any(v):
+        return None
+    plane = axis_plane(wall)
+    moving_axes = [k for k in range(3) if v[k] != 0.0]
+    if plane.axis in moving_axes:
+        raise HarnessError(f"walls.{wall.index}.velocity {v} moves the plane along its normal: the adapters map "
+                           "only a belt (a velocity in the plane, `fix wall/gran ... shear`); LAMMPS `wiggle` and "
+                           "LIGGGHTS `fix move/mesh` are not mapped; run it with --code native")
+    if len(moving_axes) != 1:
+        raise HarnessError(f"walls.{wall.index}.velocity {v}: `fix wall/gran ... shear` moves a plane along one "
+                           "axis only; run it with --code native")
+    return "xyz"[moving_axes[0]], v[moving_axes[0]]
+
+
 def refuse_moving_walls(code, case) -> None:
-    """Moving walls (walls[k].velocity) are native only for now: the adapters would map a belt to
-    `fix wall/gran ... shear` and a normal motion to LAMMPS `wiggle` or LIGGGHTS `fix move/mesh`, and the
-    replay would book the codes' wall work; not written yet."""
-    moving = [w.index for w in case.walls if any(float(c) != 0.0 for c in w.velocity)]
-    if moving:
-        raise HarnessError(f"the {code} adapter does not map a moving wall yet: the case sets "
-                           f"walls.{moving[0]}.velocity; run it with --code native")
+    """A moving wall the codes cannot express (wall_shear) is refused with the reason."""
+    for w in case.walls:
+        wall_shear(w)
+
+
+def moving_wall_problem(case):
+    """Why the reference codes cannot run the case's moving walls, or None."""
+    try:
+        refuse_moving_walls("reference", case)
+    except HarnessError as e:
+        return str(e)
+    return None
 
 
 def check_offered(code, case) -> registry.Model:

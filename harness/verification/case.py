@@ -11,6 +11,7 @@ from harness.verification import baseline
 from harness.verification.checks import evaluate
 from harness.verification.numbers import run_numbers
 from harness.verification.oracles import load_oracles
+from reference.mapping import moving_wall_problem
 
 
 @dataclass
@@ -45,7 +46,7 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
     oracles.energy_models(registry.models())  # an exception the registry refutes is refused before any run
     rc = resolve(case, [])
     resolved = rc.raw  # demv resolve's JSON
-    if any(w.moving for w in rc.walls):  # the adapters do not map moving walls yet (reference/mapping.py)
+    if moving_wall_problem(rc):  # a wall motion the codes cannot express (reference/mapping.py): native only
         codes = tuple(c for c in codes if c == "native")
     specs = case_runs.plan(rc.pair(0, 0), codes, models)
     # a declared replica the plan does not run (liggghts:demv/MODEL: the model through the LIGGGHTS plugin)

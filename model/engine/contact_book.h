@@ -218,10 +218,11 @@ class ContactBook {
   /// state, the episode's extremes and the sample.
   void book(Record& rec, std::size_t i, long j, const ContactFrame<double>& frame, const ContactArms<double>& arms,
             const NormalResult<double>& nr, double kt, const TangentialOutput<double>& to, const V3<double>& vt,
-            bool update_history) {
+            bool update_history, double wall_power = 0.0) {
     const typename Ledger::template Terms<double> t =
         Ledger::terms(nr, to, kt, rec_f_prev(rec), rec_kt_prev(rec), vt, s_.dt, update_history);
     pass_terms_.push_back(Ledger::pass_terms(t, 0));
+    pass_terms_.back()[4] = wall_power;
     Ledger::settle(rec.ls, 0, frame, arms, nr, to, kt);
     rec.mark(pass_, frame.overlap, nr.f_total);
     add_sample(sample(i, j, frame, nr, to));

@@ -311,7 +311,8 @@ class Replayer {
 
     auto& rec = book_.touch(c.i, c.j, c.frame.overlap, time, update);
     const Vec3 zero = Vec3::Zero();
-    const ContactVelocity<double> cv = contact_velocity(c.frame, c.arms, v3(pi.v), v3(wall ? zero : pj->v),
+    const Wall* w = wall ? &s_.walls[static_cast<std::size_t>(-c.j - 1)] : nullptr;
+    const ContactVelocity<double> cv = contact_velocity(c.frame, c.arms, v3(pi.v), v3(wall ? w->velocity : pj->v),
                                                         v3(kUseRotation ? pi.w : zero),
                                                         v3((kUseRotation && !wall) ? pj->w : zero));
     const NormalResult<double> nr = pp.normal.evaluate(c.frame.overlap, r_eff, m_eff, cv.vn);
@@ -351,7 +352,9 @@ class Replayer {
     to.force = ft;
     to.f_elastic = fe;
     to.f_viscous = ft - fe;
-    book_.book(rec, c.i, c.j, c.frame, c.arms, nr, ts.kt, to, cv.vt, update);
+    // a moving wall's power on the particle, F . v_wall, with the code's own force (the ledger's work_by_walls)
+    const double wall_power = (wall && w->moving()) ? c.force.dot(w->velocity) : 0.0;
+    book_.book(rec, c.i, c.j, c.frame, c.arms, nr, ts.kt, to, cv.vt, update, wall_power);
   }
 
   Scene& s_;
