@@ -146,7 +146,11 @@ def moving_wall_checks(name, tol, resolved, label, run):
         else:
             checks.append(Check(name, label, "work_by_walls", float("nan"), ref["work_per_mass"], tol, False))
     elif name == "approaching_wall_restitution":
-        e = float(resolved["case"]["contact"]["restitution"])
+        restitution = resolved["case"]["contact"].get("restitution")
+        if restitution is None:  # a LAMMPS damping law: no design restitution to compare with
+            return [Check(name, label, "restitution_in_wall_frame (needs contact.restitution, damping liggghts)",
+                          float("nan"), float("nan"), 0.0, False)]
+        e = float(restitution)
         wall_speed = float(u_wall @ n)  # > 0: towards the sphere
         approach = -float(np.array([first.vx, first.vy, first.vz]) @ n)
         rebound = float(v_end @ n)
