@@ -16,8 +16,10 @@ case "$mode" in
   address)
     build=build-asan
     # -O0: the stepper's 160 instantiations compile in less than half the time of -O1 (one
-    # instantiation file: 32 s against 71 s), for tests that run slower; ASan sees as much
-    flags="-O0 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    # instantiation file: 32 s against 71 s), for tests that run slower; ASan sees as much.
+    # DEMV_NO_FORCED_INLINE (model/kernel/inline.h): no always_inline/flatten, which at -O0 with ASan
+    # made one unit of the lane stepper take over 5 minutes and 3 GB (37 s without)
+    flags="-O0 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -DDEMV_NO_FORCED_INLINE"
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
       -DDEMV_REFERENCE_CACHE_DIR="$PWD/build/reference-cache" -DDEMV_BUILD_LIGGGHTS_PLUGIN=OFF \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > "$build.configure.log" 2>&1 \
