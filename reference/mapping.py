@@ -60,9 +60,9 @@ def wall_shear(wall):
     """(axis letter, speed) of a belt the codes express as `fix wall/gran ... shear DIM V` (LAMMPS and
     LIGGGHTS: a primitive plane moving in its own plane along one axis), None for a wall at rest; a
     HarnessError for a motion they cannot express."""
-    v = [float(c) for c in wall.velocity]
-    if not any(v):
+    if not wall.moving:
         return None
+    v = [float(c) for c in wall.velocity]
     plane = axis_plane(wall)
     moving_axes = [k for k in range(3) if v[k] != 0.0]
     if plane.axis in moving_axes:

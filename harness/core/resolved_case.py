@@ -34,6 +34,11 @@ class Particle:
     angular_velocity: List[float]
 
 
+def is_moving(velocity) -> bool:
+    """A wall's velocity (walls[k].velocity, absent: at rest) that moves it."""
+    return any(float(c) != 0.0 for c in velocity)
+
+
 @dataclass
 class Wall:
     index: int  # wall w is contact partner j = -1 - w
@@ -45,7 +50,7 @@ class Wall:
 
     @property
     def moving(self):
-        return any(float(c) != 0.0 for c in self.velocity)
+        return is_moving(self.velocity)
 
 
 @dataclass

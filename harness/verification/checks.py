@@ -9,6 +9,7 @@ from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
 from harness.core import demv
 from harness.core import models as registry
+from harness.core.resolved_case import is_moving
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02,
                      "stick_tangential_restitution": None, "belt_rolling": 0.01,
@@ -106,7 +107,7 @@ def analytical_checks(name, tol, resolved, label, run):
 
 def _moving_wall(resolved):
     """The case's one moving wall: (unit normal, velocity) from demv resolve."""
-    moving = [w for w in resolved["walls"] if any(float(c) != 0.0 for c in w.get("velocity", [0, 0, 0]))]
+    moving = [w for w in resolved["walls"] if is_moving(w.get("velocity", [0, 0, 0]))]
     if len(moving) != 1:
         raise ValueError("the moving-wall oracles need exactly one moving wall")
     n = np.array(moving[0]["normal"], dtype=float)
