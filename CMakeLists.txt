@@ -150,6 +150,7 @@ inline constexpr std::array<std::string_view, ${DEMV_MODEL_COUNT}> kTangentialLi
 
 add_library(demv_core STATIC
   model/engine/run_scene.cpp
+  model/engine/rolling_stage.cpp
   ${DEMV_INSTANTIATIONS}
   model/case/case.cpp
   model/case/case_to_scene.cpp

@@ -26,7 +26,7 @@ PLUGIN_LEDGER_VALUES = 17
 def contact_history_values(mapping) -> int:
     """How many values LIGGGHTS keeps per contact for the mapping's tangential model: the model's
     history_size, plus the plugin's stamp and ledger."""
-    n = mapping.history_size
+    n = mapping.history_size + mapping.rolling_history
     if mapping.plugin:
         n += PLUGIN_STAMP_VALUES + (PLUGIN_LEDGER_VALUES if mapping.energy_ledger else 0)
     return n
@@ -70,6 +70,8 @@ def script(case, mapping) -> str:
     nt = len(mapping.types)
     settings = " ".join(f"{k} {v}" for k, v in mapping.settings)
     model = f"model {mapping.model} tangential {mapping.tangential}"
+    if mapping.rolling != "none":
+        model += f" rolling_friction {mapping.rolling}"
     contact = ["# materials and contact parameters (liggghts_mapping.py)"] + material_fixes(mapping)
     contact += [f"pair_style gran {model} {settings}", "pair_coeff * *"]
     walls = ["# walls: primitive planes, the force of the step stored per atom (store_force)"] if case.walls else []

@@ -51,7 +51,7 @@ from harness.core.errors import HarnessError
 from harness.core.resolved_case import RIGID
 
 from .exact_inputs import num
-from .mapping import MappingNote, check_offered, refuse_domain, tangential_damping_ratio
+from .mapping import MappingNote, check_offered, refuse_domain, rolling_problem, tangential_damping_ratio
 
 #: LIGGGHTS has no rigid plane: a rigid wall's atom type gets this factor times the largest E of the case (nu = 0)
 RIGID_WALL_YOUNGS_FACTOR = 1.0e20
@@ -88,6 +88,8 @@ class LiggghtsMapping:
     plugin: bool = False  # the keyword is the plugin's (model/liggghts): it is preloaded
     history_size: int = 3  # the model's history values (registry history_size), first in the contact history
     energy_ledger: bool = False  # the plugin's ledger is on: its history has the ledger's values too
+    rolling: str = "none"  # `rolling_friction cdt|epsd2` of the pair style and the wall fixes (MODEL.md §9)
+    rolling_history: int = 0  # values the rolling model keeps per contact after the tangential history (epsd2: 3)
 
 
 def tangential_of(case, plugin: bool = False):
@@ -190,6 +192,8 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
                                  "of the sphere to round-off"))
     matrix = lambda: [[0.0] * nt for _ in range(nt)]  # noqa: E731
     ptp = {"coefficientFriction": matrix()}
+    if case.rolling != "none":
+        ptp["coefficientRollingFriction"] = matrix()
     if model == "hertz":
         ptp["coefficientRestitution"] = matrix()
     elif model == "hertz/stiffness":
@@ -216,6 +220,8 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
             else:
                 p = case.pair(ta.material, tb.material)
             ptp["coefficientFriction"][i][j] = case.friction
+            if case.rolling != "none":
+                ptp["coefficientRollingFriction"][i][j] = case.rolling_friction
             if model == "hertz":
                 ptp["coefficientRestitution"][i][j] = case.restitution
             elif model == "hertz/stiffness":
@@ -292,6 +298,12 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
                                          f"{DAMPING_FORMULAS[damping]}, absolute_damping on"))
                 notes.append(MappingNote(f"gammat_abs types {ta.index} {tb.index}", num(ptp["gammat_abs"][i][j]),
                                          "r_t gamman_abs, r_t = tangential_damping_ratio or sqrt(kt/kn)"))
+    if case.rolling != "none":
+        if via_plugin:
+            raise HarnessError(rolling_problem("liggghts", case, plugin=True))
+        notes.append(MappingNote("rolling_friction", f"{case.rolling}, coefficientRollingFriction "
+                                 f"{num(case.rolling_friction)}",
+                                 f"rolling_model_{case.rolling}.h (torsionTorque off): MODEL.md §9"))
     notes.append(MappingNote("coefficientFriction", num(case.friction),
                              f"F_lim = {m.friction_limit} (the model's, model/kernel/tangential_{m.name}.h)"))
     if via_plugin:
@@ -303,4 +315,5 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
     return LiggghtsMapping(model, settings, types, particle_type, wall_type, per_type, ptp,
                            hard_particles=any(mat.youngs_modulus > 1e9 for mat in case.materials), notes=notes,
                            tangential=tangential, plugin=via_plugin, history_size=m.history_size,
-                           energy_ledger=via_plugin)
+                           energy_ledger=via_plugin, rolling=case.rolling,
+                           rolling_history=3 if case.rolling == "epsd2" else 0)

@@ -54,6 +54,9 @@ def refuse_domain(code, case) -> None:
         raise HarnessError(f"the {code} adapter does not map a domain (box, periodic axes): the case sets "
                            "domain; run it with --code native")
     refuse_moving_walls(code, case)
+    why = rolling_problem(code, case)
+    if why:
+        raise HarnessError(why)
 
 
 def wall_shear(wall):
@@ -73,6 +76,27 @@ def wall_shear(wall):
         raise HarnessError(f"walls.{wall.index}.velocity {v}: `fix wall/gran ... shear` moves a plane along one "
                            "axis only; run it with --code native")
     return "xyz"[moving_axes[0]], v[moving_axes[0]]
+
+
+#: the reference codes' rolling resistance as the adapters map it (MODEL.md §9)
+ROLLING_MAPPED = {"liggghts": ("cdt", "epsd2")}
+
+
+def rolling_problem(code, case, plugin=False):
+    """Why `code` cannot run the case's rolling model (contact.rolling), or None."""
+    rolling = getattr(case, "rolling", "none")
+    if rolling == "none":
+        return None
+    if code == "lammps":
+        return (f"contact.rolling {rolling}: LAMMPS pair granular's rolling sub-model is sds (a spring-dashpot-"
+                "slider with its own damping), not LIGGGHTS' cdt or epsd2; the adapter does not map it: run the case "
+                "with --code native or --code liggghts")
+    if plugin:
+        return (f"contact.rolling {rolling}: the LIGGGHTS plugin (model/liggghts) registers its models with "
+                "rolling_friction off only; run the case with a stock LIGGGHTS model (liggghts:liggghts_history)")
+    if rolling not in ROLLING_MAPPED.get(code, ()):
+        return f"contact.rolling {rolling}: the {code} adapter does not map it"
+    return None
 
 
 def refuse_moving_walls(code, case) -> None:

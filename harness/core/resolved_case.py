@@ -98,6 +98,8 @@ class ResolvedCase:
     raw: dict = field(default_factory=dict)
     rigid_wall_pairs: List[PairParameters] = field(default_factory=list)  # by particle material
     skin: Optional[float] = None  # the neighbour list's Verlet skin, m: neighbor.skin or the native default
+    rolling: str = "none"  # contact.rolling: none | cdt | epsd2 (model/kernel/rolling_resistance.h)
+    rolling_friction: float = 0.0  # contact.rolling_friction, mu_r
 
     def pair(self, ma: int, mb: int) -> PairParameters:
         """The parameters of material pair (ma, mb); mb = RIGID: material ma against a rigid plane."""
@@ -194,6 +196,8 @@ def parse_resolved(text: str) -> ResolvedCase:
         raw=doc,
         rigid_wall_pairs=rigid_pairs if doc.get("rigid_wall_pairs") else [],
         skin=doc.get("skin"),
+        rolling=(doc.get("rolling") or {}).get("model", "none"),
+        rolling_friction=float((doc.get("rolling") or {}).get("rolling_friction", 0.0)),
     )
 
 

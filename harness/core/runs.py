@@ -8,7 +8,7 @@ import pandas as pd
 TRAJECTORY_COLUMNS = ["step", "time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz",
                       "fx", "fy", "fz", "tx", "ty", "tz"]
 ENERGY_TERMS = ["ke_trans", "ke_rot", "pe_grav", "pe_normal", "pe_tangential", "coupling", "diss_normal",
-                "diss_tangential", "diss_friction", "lost_at_separation", "work_by_walls"]
+                "diss_tangential", "diss_friction", "lost_at_separation", "diss_rolling", "pe_rolling", "work_by_walls"]
 ENERGY_COLUMNS = ["step", "time"] + ENERGY_TERMS + ["total", "residual"]
 CONTACT_COLUMNS = ["step", "time", "i", "j", "overlap", "fn", "ftx", "fty", "ftz", "fex", "fey", "fez", "lambda",
                    "state"]

@@ -44,6 +44,7 @@ def values_of_case(r, model_names):
         out.add(("contact.damping", pair["damping"]))
         out.add(("contact.limit_force", "true" if pair["limit_force"] else "false"))
     out.add(("contact.coulomb_check", r["coulomb_check"]))
+    out.add(("contact.rolling", (r.get("rolling") or {}).get("model", "none")))
     for w in r["case"].get("walls") or []:
         out.add(("walls[k].type", str(w.get("type", "plane"))))
     out.update(("contact.tangential", m) for m in model_names)  # the plan runs every native model

@@ -11,7 +11,8 @@ from harness.verification import baseline
 from harness.verification.checks import evaluate
 from harness.verification.numbers import run_numbers
 from harness.verification.oracles import load_oracles
-from reference.mapping import moving_wall_problem
+from reference.liggghts_mapping import through_plugin
+from reference.mapping import moving_wall_problem, rolling_problem
 
 
 @dataclass
@@ -53,6 +54,9 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
     specs += [RunSpec(rep.code, rep.model, plugin=rep.plugin) for rep in oracles.replicas
               if rep.code in codes and (models is None or rep.model in models)
               and rep.label not in {s.label for s in specs}]
+    # a rolling model a code (or the plugin) does not map (reference/mapping.py): not run there
+    specs = [s for s in specs if s.code == "native" or
+             not rolling_problem(s.code, rc, s.plugin or (s.code == "liggghts" and through_plugin(s.model)))]
     runs = case_runs.run_all(case, specs, out_dir, progress=progress)
     numbers = {}
     for label, run in runs.items():

@@ -3,7 +3,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.analysis import analytical, moving_walls
+from harness.analysis import analytical, moving_walls, rolling
 from harness.analysis.comparator import relative_error
 from harness.analysis.diff import diff_runs, replica_verdicts
 from harness.analysis.observables import impact_observables
@@ -13,7 +13,8 @@ from harness.core.resolved_case import is_moving
 
 DEFAULT_TOLERANCE = {"hertz_normal_impact": 0.005, "linear_normal_impact": 0.005, "rigid_body_sliding": 0.02,
                      "stick_tangential_restitution": None, "belt_rolling": 0.01,
-                     "approaching_wall_restitution": 0.005}  # None: the error budget of MODEL.md §7.2
+                     "approaching_wall_restitution": 0.005,
+                     "rolling_stop": 1e-4}  # None: the error budget of MODEL.md §7.2; rolling_stop: §9.3
 #: the oracles of a sphere and a moving plane (moving_wall_checks)
 MOVING_WALL_ORACLES = ("belt_rolling", "approaching_wall_restitution")
 #: linear law: the restitution is checked to this absolute error (MODEL.md §7: exactly e)
@@ -167,6 +168,45 @@ def moving_wall_checks(name, tol, resolved, label, run):
             ref = analytical.linear_impact(pair["kn"], mass, pair["beta"], e)
             checks.append(_rel(name, label, "contact_duration", float(ep["end_time"]) - float(ep["start_time"]),
                                ref["contact_duration"], tol))
+    return checks
+
+
+def rolling_stop_checks(name, tol, resolved, label, run):
+    """rolling_stop (harness/analysis/rolling.py, MODEL.md §9.3) on a run of one sphere rolling on one plane:
+    the distance to its stop (the farthest sample along its initial motion) and diss_rolling against the
+    initial kinetic energy."""
+    model = (resolved.get("rolling") or {}).get("model", "none")
+    if model == "none":
+        return [Check(name, label, "rolling_model (needs contact.rolling cdt or epsd2)", float("nan"), float("nan"),
+                      0.0, False)]
+    mass, radius, pid = _sphere_mass(resolved)
+    wall = resolved["walls"][0]
+    n = np.array(wall["normal"], dtype=float)
+    n /= np.linalg.norm(n)
+    traj = run.particle(pid)
+    first = traj.iloc[0]
+    x0 = np.array([first.x, first.y, first.z])
+    v0 = np.array([first.vx, first.vy, first.vz])
+    vt = v0 - (v0 @ n) * n
+    speed = float(np.linalg.norm(vt))
+    along = vt / speed
+    overlap = radius - float((x0 - np.array(wall["point"], dtype=float)) @ n)
+    pair = resolved["pairs"][0]
+    if pair["normal"] == "hooke":
+        force = float(pair["kn"]) * overlap
+    else:  # Hertz: 4/3 E* sqrt(R) delta^(3/2)
+        force = 4.0 / 3.0 * float(pair["youngs_eff"]) * np.sqrt(radius) * overlap ** 1.5
+    w0 = np.array([first.wx, first.wy, first.wz])
+    spin = float(w0 @ np.cross(n, along))  # the spin that rolls the sphere along `along`
+    arms = registry.model(registry.parse_run_name(label).model).arms
+    arm = radius - 0.5 * overlap if arms == "liggghts" else radius  # MODEL.md §1
+    ref = rolling.rolling_stop(speed, spin, radius, mass, arm, float(resolved["rolling"]["rolling_friction"]), force)
+    xs = traj[["x", "y", "z"]].to_numpy(dtype=float)
+    distance = float(np.max((xs - x0) @ along))
+    checks = [_rel(name, label, "stop_distance", distance, ref["distance"], tol)]
+    e = run.summary.get("energy")
+    if e is not None:
+        checks.append(_rel(name, label, "diss_rolling", float(e["diss_rolling"]), ref["dissipated"], tol))
     return checks
 
 
@@ -347,11 +387,13 @@ def evaluate(oracles, resolved, runs, analytical_runs):
             model = registry.parse_run_name(label).model
             if oracles.analytical_models is not None and model not in oracles.analytical_models:
                 continue
-            if name in ("rigid_body_sliding", "stick_tangential_restitution", "belt_rolling") and \
+            if name in ("rigid_body_sliding", "stick_tangential_restitution", "belt_rolling", "rolling_stop") and \
                     not registry.model(model).tangential_force:
                 continue  # no tangential force: nothing slides against friction, nothing sticks or rolls
             if name in MOVING_WALL_ORACLES:
                 checks += moving_wall_checks(name, tol, resolved, label, run)
+            elif name == "rolling_stop":
+                checks += rolling_stop_checks(name, tol, resolved, label, run)
             else:
                 checks += analytical_checks(name, tol, resolved, label, run)
     checks += energy_checks(oracles, runs)

@@ -20,6 +20,8 @@ def energy_numbers(run):
            "final_residual_over_E0": float(e["residual"]) / e0}
     for t in ("lost_at_separation", "diss_normal", "diss_tangential", "diss_friction", "coupling"):
         out[f"{t}_over_E0"] = float(e[t]) / e0
+    if float(e.get("diss_rolling", 0.0)) != 0.0 or float(e.get("pe_rolling", 0.0)) != 0.0:  # a rolling model
+        out["diss_rolling_over_E0"] = float(e["diss_rolling"]) / e0
     return out
 
 

@@ -2,7 +2,8 @@
 
     oracles:
       analytical: [hertz_normal_impact | linear_normal_impact | rigid_body_sliding
-                   | stick_tangential_restitution | belt_rolling | approaching_wall_restitution, ...]
+                   | stick_tangential_restitution | belt_rolling | approaching_wall_restitution
+                   | rolling_stop, ...]
       analytical_tolerance: 0.005          # relative, default per oracle
       analytical_models: [proposed, ...]   # the models the analytical oracles apply to (default: every one)
       energy_closure:                      # applies to every closes_ledger model; the section may be left out
@@ -42,7 +43,7 @@ from harness.core.errors import HarnessError
 from harness.core.models import REFERENCE_CODES, RunName, parse_run_name
 
 ANALYTICAL = ("hertz_normal_impact", "linear_normal_impact", "rigid_body_sliding", "stick_tangential_restitution",
-              "belt_rolling", "approaching_wall_restitution")
+              "belt_rolling", "approaching_wall_restitution", "rolling_stop")
 DEFAULT_REPLICA_TOLERANCE = 1e-9
 ORACLE_KEYS = ("analytical", "analytical_tolerance", "analytical_models", "energy_closure", "cross_code", "known_deviations")
 DEVIATION_KEYS = ("oracle", "run", "quantity", "reason")

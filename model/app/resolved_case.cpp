@@ -155,6 +155,13 @@ std::string resolved_case_json(const Case& c) {
   j.number(s.skin);
   j.key("friction");
   j.number(s.mu);
+  j.key("rolling");  // the rolling slot (rolling_resistance.h): its model and mu_r
+  j.begin_object();
+  j.key("model");
+  j.string(std::string(kRollingModelNames[static_cast<std::size_t>(s.rolling.model)]));
+  j.key("rolling_friction");
+  j.number(s.rolling.mu_r);
+  j.end_object();
   j.key("gravity");
   vec(j, s.gravity);
   j.end_object();

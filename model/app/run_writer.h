@@ -19,7 +19,7 @@ namespace demv {
 inline constexpr const char* kTrajectoryHeader = "step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz";
 inline constexpr const char* kEnergyHeader =
     "step,time,ke_trans,ke_rot,pe_grav,pe_normal,pe_tangential,coupling,diss_normal,diss_tangential,"
-    "diss_friction,lost_at_separation,work_by_walls,total,residual";
+    "diss_friction,lost_at_separation,diss_rolling,pe_rolling,work_by_walls,total,residual";
 inline constexpr const char* kContactsHeader = "step,time,i,j,overlap,fn,ftx,fty,ftz,fex,fey,fez,lambda,state";
 
 /// Energy figures of a run, gathered while it goes.

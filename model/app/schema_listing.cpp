@@ -40,6 +40,7 @@ std::string schema_json() {
   choice(j, "contact.normal", kNormalLawNames, "");
   choice(j, "contact.damping", kDampingModelNames, kDefaultDamping);
   choice(j, "contact.tangential", kTangentialNames, "");
+  choice(j, "contact.rolling", kRollingModelNames, kDefaultRolling);
   // the checks a model offers are its coulomb_checks (demv models --json); elastic where it has none
   choice(j, "contact.coulomb_check", kCoulombCheckNames, kCoulombCheckNames.front());
   choice(j, "contact.limit_force", kBooleans, kDefaultLimitForce ? "true" : "false");

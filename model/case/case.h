@@ -13,6 +13,7 @@
 #include "../engine/tangential_models.h"
 #include "../kernel/materials.h"
 #include "../kernel/normal_force.h"
+#include "../kernel/rolling_resistance.h"
 #include "../kernel/vec3.h"
 
 namespace demv {
@@ -40,6 +41,7 @@ struct CaseContact {
   std::optional<double> kt;  // N/m: the constant k_t of lammps_linear_history (else its Mindlin-type k_t)
   std::optional<double> tangential_damping_ratio;
   bool limit_force = false;
+  RollingParameters rolling;  // contact.rolling, contact.rolling_friction (rolling_resistance.h)
 };
 
 struct CaseParticle {

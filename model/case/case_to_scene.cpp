@@ -61,6 +61,7 @@ Scene make_scene(const Case& c) {
   s.steps = c.steps;
   s.gravity = c.gravity;
   s.mu = c.contact.friction;
+  s.rolling = c.contact.rolling;
   double max_radius = 0.0;
   for (const CaseParticle& cp : c.particles) max_radius = std::max(max_radius, cp.radius);
   s.skin = c.skin.value_or(kDefaultSkinFraction * 2.0 * max_radius);

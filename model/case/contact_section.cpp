@@ -25,7 +25,7 @@ struct ContactFieldSpec {
 };
 
 /// Every sub-model field of the contact section, its range given once.
-const std::array<ContactFieldSpec, 8> kContactFieldSpecs = {{
+const std::array<ContactFieldSpec, 9> kContactFieldSpecs = {{
     {"kn", "normal", kPositive, true, "N/m"},
     {"restitution", "damping", kRestitution, true, ""},
     {"damping_coefficient", "damping", kNonNegative, true, ""},  // tsuji: (0, 1] (damping_coefficient_range)
@@ -34,6 +34,7 @@ const std::array<ContactFieldSpec, 8> kContactFieldSpecs = {{
     {"kt", "tangential", kPositive, false, "N/m"},
     {"tangential_damping_ratio", "tangential", kNonNegative, false, ""},
     {"coulomb_check", "tangential", kAnyFinite, false, ""},  // a choice: the model's coulomb_checks
+    {"rolling_friction", "rolling", kNonNegative, true, ""},  // mu_r (rolling_resistance.h)
 }};
 
 const ContactFieldSpec* spec_of(std::string_view field) {
@@ -69,7 +70,7 @@ struct SlotChoice {
 }  // namespace
 
 std::vector<std::string> contact_section_keys() {
-  std::vector<std::string> keys = {"normal", "damping", "tangential", "limit_force"};
+  std::vector<std::string> keys = {"normal", "damping", "tangential", "rolling", "limit_force"};
   for (const ContactFieldSpec& s : kContactFieldSpecs) keys.emplace_back(s.name);
   return keys;
 }
@@ -89,6 +90,8 @@ std::vector<std::string> readers_of_contact_field(const std::string& field) {
     if (contains(damping[k], field)) out.push_back("damping " + std::string(kDampingModelNames[k]));
   for (const TangentialModelInfo& m : kTangentialModels)
     if (m.reads(field)) out.push_back("tangential " + std::string(m.name));
+  for (std::size_t k = 0; k < kRollingModelNames.size(); ++k)
+    if (contains(rolling_fields(static_cast<RollingModel>(k)), field)) out.push_back("rolling " + std::string(kRollingModelNames[k]));
   return out;
 }
 
@@ -113,11 +116,15 @@ void read_contact_section(const Reader& rd, const YAML::Node& root, const std::v
   const std::string tangential = rd.choice(n, w, "tangential", names_of(kTangentialNames), "");
   k.model.tangential = *tangential_kind(tangential);
   const TangentialModelInfo& model = model_info(k.model.tangential);
+  const std::string rolling = rd.choice(n, w, "rolling", names_of(kRollingModelNames), std::string(kDefaultRolling));
+  k.rolling.model = static_cast<RollingModel>(std::find(kRollingModelNames.begin(), kRollingModelNames.end(), rolling) -
+                                              kRollingModelNames.begin());
 
-  const std::array<SlotChoice, 3> slots = {{
+  const std::array<SlotChoice, 4> slots = {{
       {"normal", normal, LawFields<ElasticLaw>::value[static_cast<std::size_t>(k.normal)], overridden("normal")},
       {"damping", damping, LawFields<DampingLaw>::value[static_cast<std::size_t>(k.damping)], overridden("damping")},
       {"tangential", tangential, model.fields, overridden("tangential")},
+      {"rolling", rolling, rolling_fields(k.rolling.model), overridden("rolling")},
   }};
   // each field given is read by its slot's chosen sub-model, or refused (or, from a file whose slot
   // model a --set replaced, ignored)
@@ -167,6 +174,7 @@ void read_contact_section(const Reader& rd, const YAML::Node& root, const std::v
     const std::string check = rd.choice(n, w, "coulomb_check", checks, checks.front());
     k.model.coulomb_check = check == "total" ? CoulombCheck::total : CoulombCheck::elastic;
   }
+  k.rolling.mu_r = number(slots[3], "rolling_friction", kNonNegative).value_or(0.0);
   k.limit_force = rd.boolean(n, w, "limit_force", kDefaultLimitForce);
 }
 

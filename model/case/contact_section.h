@@ -8,6 +8,7 @@
 //                                     velocity: damping_coefficient           (normal_damping.h)
 //   tangential   contact.tangential   each model's `fields` (model_info.h): friction, kt_over_kn,
 //                                     tangential_damping_ratio, coulomb_check, kt
+//   rolling      contact.rolling      none: none; cdt, epsd2: rolling_friction     (rolling_resistance.h)
 //   (limit_force: the normal slot's clamp, with every law)
 // Each field's range is given once (kContactFieldSpecs, contact_section.cpp).
 //
@@ -32,6 +33,7 @@ namespace demv {
 
 /// The choices' defaults (the reader's and `demv schema`'s).
 inline constexpr std::string_view kDefaultDamping = "liggghts";
+inline constexpr std::string_view kDefaultRolling = "none";
 inline constexpr bool kDefaultLimitForce = false;
 
 /// Reads and validates root["contact"] into c.contact (c.ignored_fields too);

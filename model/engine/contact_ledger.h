@@ -69,6 +69,7 @@ class ContactLedger<false> {
   void begin_pass() {}
   template <class Get>
   void add_pass(std::size_t, Get&&, bool, int, double) {}
+  void set_rolling(double, double) {}
   const EnergyLedger* view() const { return nullptr; }
 };
 
@@ -184,6 +185,12 @@ class ContactLedger<true> {
     ledger_.pe_grav = pe_grav;
     ledger_.pe_normal = pass_[0];
     ledger_.pe_tangential = pass_[1];
+  }
+
+  /// The rolling slot's terms (rolling_stage.h), after the step's state energies.
+  void set_rolling(double diss, double pe) {
+    ledger_.diss_rolling = diss;
+    ledger_.pe_rolling = pe;
   }
 
   const EnergyLedger* view() const { return &ledger_; }

@@ -18,6 +18,9 @@
 //   and in slip alike: the slip reset makes -k_t h - gamma_t v_t = F_lim t)
 //   slip state, lambda and the elastic force carried into the step: the replica
 //   model (tangential_*.h) evaluated on the code's previous history.
+//   rolling resistance (a case with contact.rolling): each contact's rolling torque by the
+//   rolling slot (rolling_stage.h, its own epsd2 springs) from the half-step state, taken out
+//   of the atoms' torques before the balance, and booked as a native run books it.
 // Checks, per step: the force balance residual (a missing contact or a wrong arm
 // shows at once), the normal force against the law (the parameter mapping), and
 // the code's elastic force against the replica's (its slip decisions).
@@ -41,6 +44,7 @@
 #include "contact_book.h"
 #include "features.h"
 #include "observer.h"
+#include "rolling_stage.h"
 #include "scene.h"
 
 namespace demv {
@@ -109,7 +113,7 @@ class Replayer {
 
  public:
   Replayer(Scene& scene, const T& model, ReferenceCode code)
-      : s_(scene), model_(model), code_(code), book_(scene),
+      : s_(scene), model_(model), code_(code), book_(scene), rolling_(scene),
         // LIGGGHTS: the model's own arms (`tangential history`: LIGGGHTS' R - delta/2; the plugin computes v_t
         // and the torques with the model's convention, model/liggghts/tangential_model_demv.h); LAMMPS: its own
         arms_(code == ReferenceCode::liggghts ? T::arms : ArmConvention::lammps) {}
@@ -129,6 +133,7 @@ class Replayer {
     }
     book_.begin_pass();
     gather_contacts(d);
+    if (kUseRotation && rolling_.on()) take_out_rolling_torques(update);
     solve_pair_forces(k, d);
     for (const Contact& c : contacts_) evaluate(c, update, static_cast<double>(k) * s_.dt);
     book_.add_pass_terms(update);
@@ -140,6 +145,10 @@ class Replayer {
     if constexpr (has(F, kLedger)) {
       book_.book_viscous(/*setup=*/!update);
       book_.update_state_energy();
+      if (kUseRotation && rolling_.on()) {
+        rolling_.book_power(s_, /*setup=*/!update);
+        book_.ledger().set_rolling(rolling_.diss_rolling(), rolling_.pe_rolling());
+      }
     }
     book_.publish(observer, k);
   }
@@ -218,6 +227,26 @@ class Replayer {
         }
       }
     }
+  }
+
+  /// The rolling slot's torques of the step's contacts (in contacts_ order), taken out of the atoms'
+  /// torques: what is left is the contact forces' (the balance of solve_pair_forces).
+  void take_out_rolling_torques(bool update) {
+    auto& ps = s_.particles;
+    std::vector<Vec3> code_torque(ps.size());
+    for (std::size_t p = 0; p < ps.size(); ++p) code_torque[p] = ps[p].t;
+    rolling_.begin_pass();
+    for (const Contact& c : contacts_) {
+      const Particle& pi = ps[c.i];
+      const bool wall = c.j < 0;
+      const Particle* pj = wall ? nullptr : &ps[static_cast<std::size_t>(c.j)];
+      const PairParameters& pp = wall ? s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)])
+                                      : s_.parameters(pi.material, pj->material);
+      rolling_.add(s_, c.i, c.j, wall ? pi.radius : effective_radius(pi.radius, pj->radius),
+                   wall ? pi.mass : effective_mass(pi.mass, pj->mass), pp, update);
+    }
+    rolling_.end_pass(update);
+    for (std::size_t p = 0; p < ps.size(); ++p) ps[p].t = code_torque[p] - (ps[p].t - code_torque[p]);
   }
 
   std::size_t root(std::vector<std::size_t>& parent, std::size_t a) const {
@@ -361,6 +390,7 @@ class Replayer {
   T model_;
   ReferenceCode code_;
   ContactBook<T::history_size, F> book_;
+  RollingStage rolling_;
   ArmConvention arms_;
   ReplayChecks checks_;
   std::vector<Contact> contacts_;

@@ -9,7 +9,7 @@ namespace demv {
 unsigned required_features(const Scene& scene, const ModelChoice& model, bool ledger) {
   unsigned f = 0;
   if (ledger) f |= kLedger;
-  bool spin = model_info(model.tangential).tangential_force();
+  bool spin = model_info(model.tangential).tangential_force() || scene.rolling.on();  // a rolling torque turns them
   for (const Particle& p : scene.particles) spin = spin || !p.w.isZero(0.0);
   if (spin) f |= kRotation;
   if (!scene.walls.empty()) f |= kWalls;

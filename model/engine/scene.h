@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../kernel/materials.h"
+#include "../kernel/rolling_resistance.h"
 #include "../kernel/tangential_stiffness.h"
 #include "domain.h"
 #include "../kernel/vec3.h"
@@ -55,6 +56,7 @@ struct Scene {
   double dt = 0.0;
   long steps = 0;
   double mu = 0.0;
+  RollingParameters rolling;  // the rolling slot (rolling_stage.h): none unless the case chooses one
   double skin = 0.0;  // Verlet skin of the neighbour list, m (neighbor_list.h)
   Domain domain;      // unbounded unless the case gives one
   int threads = 1;    // OpenMP threads of the stepper; results do not depend on it (stepper.h)

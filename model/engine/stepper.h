@@ -89,6 +89,7 @@
 #include "contact_book.h"
 #include "contact_lanes.h"
 #include "neighbor_list.h"
+#include "rolling_stage.h"
 #include "features.h"
 #include "observer.h"
 #include "scene.h"
@@ -133,7 +134,7 @@ class Stepper {
   Stepper(Scene& scene, const T& model)
       : s_(scene), model_(model), book_(scene), lanes_(scene, model), neighbors_(scene.skin),
         threads_(std::max(1, scene.threads)), batches_(static_cast<std::size_t>(threads_)),
-        moving_walls_(scene.any_moving_wall()) {}
+        moving_walls_(scene.any_moving_wall()), rolling_(scene), rolling_on_(kUseRotation && rolling_.on()) {}
 
   RunResult run(StepObserver& observer) {
     const double dt = s_.dt;
@@ -146,6 +147,7 @@ class Stepper {
     if constexpr (kUseLedger) {
       book_.book_viscous(/*setup=*/true);
       book_.update_state_energy();
+      book_rolling(/*setup=*/true);
     }
     publish(observer, 0);
     double contacts_sum = 0.0;
@@ -157,6 +159,7 @@ class Stepper {
       if constexpr (kUseLedger) {
         book_.book_viscous(/*setup=*/false);
         book_.update_state_energy();
+        book_rolling(/*setup=*/false);
       }
       publish(observer, step);
       contacts_sum += static_cast<double>(pair_contacts_ + wall_contacts_);
@@ -324,6 +327,25 @@ class Stepper {
     if constexpr (kUseLedger)
       book_.ledger().add_pass(candidates_.size(), [&](std::size_t k) { return touched(k) ? terms_[k] : PassTerms{}; },
                               update_history, threads_, s_.dt);
+    if (rolling_on_) add_rolling_torques(update_history);
+  }
+
+  /// The rolling slot (rolling_stage.h): every touching contact in candidate order, after all
+  /// the contacts' forces; only a scene with a rolling model comes here.
+  void add_rolling_torques(bool update_history) {
+    rolling_.begin_pass();
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      if (!touched(k)) continue;
+      const Candidate& c = candidates_[k];
+      rolling_.add(s_, c.i, c.j, c.r_eff, c.m_eff, *c.params, update_history);
+    }
+    rolling_.end_pass(update_history);
+  }
+  /// The rolling slot's ledger terms of the full step.
+  void book_rolling(bool setup) {
+    if (!rolling_on_) return;
+    rolling_.book_power(s_, setup);
+    book_.ledger().set_rolling(rolling_.diss_rolling(), rolling_.pe_rolling());
   }
 
   /// Opens the record of a candidate at its first touch (its slot, cleared when the record closes).
@@ -699,6 +721,8 @@ class Stepper {
   std::vector<PassTerms> terms_;        // by candidate, this pass: its ledger terms (ledger only)
   std::size_t pair_candidates_ = 0;     // candidates_[0, pair_candidates_) are pairs, the rest walls
   bool moving_walls_ = false;           // a wall moves: its point each step, its power, its passing check
+  RollingStage rolling_;                // the rolling slot (a scene with a rolling model: rolling_on_)
+  bool rolling_on_ = false;
   std::vector<Outcome> outcome_;        // by Candidate::outcome, this pass: the contacts of shared particles
   std::vector<ContactSample> samples_;  // by candidate, when the observer reads them
   std::vector<std::size_t> range_start_;      // range r of the threaded pass: [start[r], start[r + 1])

@@ -19,6 +19,7 @@ set(DEMV_UNIT_TESTS
   test_properties
   test_determinism
   test_lanes
+  test_rolling
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

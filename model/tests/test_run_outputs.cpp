@@ -45,7 +45,7 @@ TEST(DemvRun, WritesEveryOutputWithTheContractColumns) {
   EXPECT_EQ(first_line(out / "trajectory.csv"), "step,time,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz");
   EXPECT_EQ(first_line(out / "energy.csv"),
             "step,time,ke_trans,ke_rot,pe_grav,pe_normal,pe_tangential,coupling,diss_normal,diss_tangential,"
-            "diss_friction,lost_at_separation,work_by_walls,total,residual");
+            "diss_friction,lost_at_separation,diss_rolling,pe_rolling,work_by_walls,total,residual");
   EXPECT_EQ(first_line(out / "contacts.csv"), "step,time,i,j,overlap,fn,ftx,fty,ftz,fex,fey,fez,lambda,state");
   const std::string summary = read(out / "summary.json");
   for (const char* key : {"\"case\"", "\"model\":\"proposed\"", "\"dt\"", "\"steps\":900", "\"wall_seconds\"",
