@@ -19,4 +19,4 @@ oracles:
   energy_closure: {max_residual: 0.0001}
   cross_code:
     tolerance: 1.0e-9
-    replicas: [liggghts:liggghts_history]
+    replicas: [liggghts:liggghts_history, liggghts:proposed]

@@ -26,4 +26,4 @@ oracles:
   analytical_models: [proposed, liggghts_history, incremental_rescale, lammps_linear_history]
   cross_code:
     tolerance: 1.0e-9
-    replicas: [liggghts:liggghts_history]
+    replicas: [liggghts:liggghts_history, liggghts:proposed]

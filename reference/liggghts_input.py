@@ -21,6 +21,8 @@ from .input_common import script as skeleton
 #: the step of the last evaluation (kLastStep), then with energy_ledger on the ledger's values (kLedgerSize)
 PLUGIN_STAMP_VALUES = 1
 PLUGIN_LEDGER_VALUES = 17
+#: with a rolling model, the plugin's rolling ledger after them (kRollingSize)
+PLUGIN_ROLLING_LEDGER_VALUES = 10
 
 
 def contact_history_values(mapping) -> int:
@@ -29,6 +31,8 @@ def contact_history_values(mapping) -> int:
     n = mapping.history_size + mapping.rolling_history
     if mapping.plugin:
         n += PLUGIN_STAMP_VALUES + (PLUGIN_LEDGER_VALUES if mapping.energy_ledger else 0)
+        if mapping.energy_ledger and mapping.rolling != "none":
+            n += PLUGIN_ROLLING_LEDGER_VALUES
     return n
 
 
@@ -102,7 +106,7 @@ def script(case, mapping) -> str:
 
 #: the plugin's per-atom ledger vectors (model/liggghts/ledger_atoms.h), in energy.csv's order
 LEDGER_FIXES = ["pe_normal", "pe_tangential", "coupling", "diss_normal", "diss_tangential", "diss_friction",
-                "lost_at_separation"]
+                "lost_at_separation", "diss_rolling", "pe_rolling"]
 
 
 def thermo_lines(mapping):

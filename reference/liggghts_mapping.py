@@ -299,8 +299,9 @@ def liggghts_mapping(case, plugin: bool = False) -> LiggghtsMapping:
                 notes.append(MappingNote(f"gammat_abs types {ta.index} {tb.index}", num(ptp["gammat_abs"][i][j]),
                                          "r_t gamman_abs, r_t = tangential_damping_ratio or sqrt(kt/kn)"))
     if case.rolling != "none":
-        if via_plugin:
-            raise HarnessError(rolling_problem("liggghts", case, plugin=True))
+        why = rolling_problem("liggghts", case, plugin=m.name if via_plugin else None)
+        if why:
+            raise HarnessError(why)
         notes.append(MappingNote("rolling_friction", f"{case.rolling}, coefficientRollingFriction "
                                  f"{num(case.rolling_friction)}",
                                  f"rolling_model_{case.rolling}.h (torsionTorque off): MODEL.md §9"))

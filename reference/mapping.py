@@ -82,8 +82,20 @@ def wall_shear(wall):
 ROLLING_MAPPED = {"liggghts": ("cdt", "epsd2")}
 
 
-def rolling_problem(code, case, plugin=False):
-    """Why `code` cannot run the case's rolling model (contact.rolling), or None."""
+#: LIGGGHTS' own tangential keywords (the plugin's models with a keyword of their own take rolling)
+_STOCK_LIGGGHTS_TANGENTIAL = ("history", "no_history", "tan_luding")
+
+
+def plugin_takes_rolling(model_name) -> bool:
+    """The LIGGGHTS plugin registers rolling_friction cdt|epsd2 for a model with a keyword of its own
+    (`proposed`; model/liggghts/register_model.h takes_rolling)."""
+    kw = registry.model(model_name).keyword("liggghts")
+    return kw is not None and kw not in _STOCK_LIGGGHTS_TANGENTIAL
+
+
+def rolling_problem(code, case, plugin=None):
+    """Why `code` cannot run the case's rolling model (contact.rolling), or None; plugin: the model's name
+    when LIGGGHTS runs it through the plugin."""
     rolling = getattr(case, "rolling", "none")
     if rolling == "none":
         return None
@@ -91,9 +103,10 @@ def rolling_problem(code, case, plugin=False):
         return (f"contact.rolling {rolling}: LAMMPS pair granular's rolling sub-model is sds (a spring-dashpot-"
                 "slider with its own damping), not LIGGGHTS' cdt or epsd2; the adapter does not map it: run the case "
                 "with --code native or --code liggghts")
-    if plugin:
-        return (f"contact.rolling {rolling}: the LIGGGHTS plugin (model/liggghts) registers its models with "
-                "rolling_friction off only; run the case with a stock LIGGGHTS model (liggghts:liggghts_history)")
+    if plugin and not plugin_takes_rolling(plugin):
+        return (f"contact.rolling {rolling}: the LIGGGHTS plugin (model/liggghts) takes rolling_friction with the "
+                f"models of a keyword of their own (proposed), not {plugin}; run the case with liggghts:proposed or "
+                "a stock LIGGGHTS model (liggghts:liggghts_history)")
     if rolling not in ROLLING_MAPPED.get(code, ()):
         return f"contact.rolling {rolling}: the {code} adapter does not map it"
     return None

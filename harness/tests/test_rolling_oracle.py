@@ -38,7 +38,8 @@ class RollingRefusalTest(unittest.TestCase):
     def test_lammps_and_the_plugin_refuse_with_the_reason(self):
         case = SimpleNamespace(rolling="cdt")
         self.assertIn("sds", rolling_problem("lammps", case))
-        self.assertIn("plugin", rolling_problem("liggghts", case, plugin=True))
+        self.assertIn("plugin", rolling_problem("liggghts", case, plugin="liggghts_history"))
+        self.assertIsNone(rolling_problem("liggghts", case, plugin="proposed"))
         self.assertIsNone(rolling_problem("liggghts", case))
         self.assertIsNone(rolling_problem("lammps", SimpleNamespace(rolling="none")))
 

@@ -55,8 +55,8 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
               if rep.code in codes and (models is None or rep.model in models)
               and rep.label not in {s.label for s in specs}]
     # a rolling model a code (or the plugin) does not map (reference/mapping.py): not run there
-    specs = [s for s in specs if s.code == "native" or
-             not rolling_problem(s.code, rc, s.plugin or (s.code == "liggghts" and through_plugin(s.model)))]
+    specs = [s for s in specs if s.code == "native" or not rolling_problem(
+        s.code, rc, s.model if s.plugin or (s.code == "liggghts" and through_plugin(s.model)) else None)]
     runs = case_runs.run_all(case, specs, out_dir, progress=progress)
     numbers = {}
     for label, run in runs.items():

@@ -13,6 +13,8 @@
 //                                        the full-step velocity is the mean of the
 //                                        half-step velocities either side
 //     lost_at_separation                 at the first step out of contact (§5.4)
+//     diss_rolling, pe_rolling           the rolling slot's (§9.2), with rolling_friction
+//                                        cdt|epsd2; pe_rolling a state term
 // Each vector is a `fix property/atom` with the ID demv_<term> (created when the
 // first contact model with `energy_ledger on` is defined), so it migrates with
 // its atom between ranks.
@@ -37,12 +39,15 @@ enum LedgerTerm {
   kDissTangential,
   kDissFriction,
   kLostAtSeparation,
+  kDissRolling,
+  kPeRolling,
   kLedgerTerms
 };
 
 inline constexpr std::array<const char*, kLedgerTerms> kLedgerFixIds = {
     "demv_pe_normal",       "demv_pe_tangential",   "demv_coupling",          "demv_diss_normal",
-    "demv_diss_tangential", "demv_diss_friction",   "demv_lost_at_separation"};
+    "demv_diss_tangential", "demv_diss_friction",   "demv_lost_at_separation", "demv_diss_rolling",
+    "demv_pe_rolling"};
 
 /// The per-atom ledger vectors of one LIGGGHTS instance.
 class LedgerAtoms {
@@ -69,7 +74,7 @@ class LedgerAtoms {
     last_step_ = step;
     last_setup_ = setup;
     const int nlocal = lmp_->atom->nlocal;
-    for (int t : {kPeNormal, kPeTangential}) {
+    for (int t : {kPeNormal, kPeTangential, kPeRolling}) {
       double* v = fix_[t]->vector_atom;
       for (int i = 0; i < nlocal; ++i) v[i] = 0.0;
     }

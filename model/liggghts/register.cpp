@@ -5,6 +5,7 @@
 // say "Unknown tangential model"), each error naming what is not supported.
 #include "register_model.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
@@ -71,6 +72,11 @@ std::map<int, std::string>& plugin_names() {
   static std::map<int, std::string> names;
   return names;
 }
+/// The rolling models each plugin id takes.
+std::map<int, std::vector<int>>& offered_rolling() {
+  static std::map<int, std::vector<int>> offered;
+  return offered;
+}
 
 /// The error for a combination of a plugin model that is not offered.
 std::string refusal(int64_t hash) {
@@ -87,11 +93,15 @@ std::string refusal(int64_t hash) {
   };
   if (!supported_normal(normal)) why += " '" + name("model", normal) + "'";
   if (cohesion != COHESION_OFF) why += " '" + name("cohesion", cohesion) + "'";
-  if (rolling != ROLLING_OFF) why += " '" + name("rolling_friction", rolling) + "'";
+  const std::vector<int>& offered = offered_rolling()[tangential];
+  if (std::find(offered.begin(), offered.end(), rolling) == offered.end())
+    why += " '" + name("rolling_friction", rolling) + "'";
   if (surface != SURFACE_DEFAULT) why += " '" + name("surface", surface) + "'";
+  std::string rollings;
+  for (int r : offered) rollings += (rollings.empty() ? "" : ", ") + name("rolling_friction", r).substr(17);
   return "tangential " + plugin_names()[tangential] + " (libdemv_liggghts) is not offered with" + why +
          ": it supports model hooke, hooke/stiffness, hertz or hertz/stiffness with surface default, "
-         "cohesion off and rolling_friction off";
+         "cohesion off and rolling_friction " + rollings;
 }
 
 PairStyles::IGranularPairStyle* refuse_pair(LAMMPS* lmp, PairGran*, int64_t hash) {
@@ -111,21 +121,28 @@ bool is_stock_tangential(std::string_view name) {
   return false;
 }
 
-void register_styles(int tangential_id, std::string_view keyword,
-                     PairStyles::IGranularPairStyle* (*const pair_creators[4])(LAMMPS*, PairGran*, int64_t),
-                     Walls::IGranularWall* (*const wall_creators[4])(LAMMPS*, FixWallGran*, int64_t)) {
+void register_styles(int tangential_id, std::string_view keyword, const PairCreator pair_creators[3][4],
+                     const WallCreator wall_creators[3][4]) {
   plugin_names()[tangential_id] = std::string(keyword);
-  for (int k = 0; k < 4; ++k) {
-    const int hash = static_cast<int>(hash_of(kSupportedNormal[k], tangential_id, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT));
-    PairStyles::Factory::instance().addStyle("gran", hash, pair_creators[k]);
-    Walls::Factory::instance().addStyle("gran", hash, wall_creators[k]);
+  std::vector<int> offered;  // the rolling models with creators
+  for (int r = 0; r < 3; ++r) {
+    if (!pair_creators[r][0]) continue;
+    offered.push_back(kPluginRolling[r]);
+    for (int k = 0; k < 4; ++k) {
+      const int hash = static_cast<int>(hash_of(kSupportedNormal[k], tangential_id, COHESION_OFF, kPluginRolling[r],
+                                                SURFACE_DEFAULT));
+      PairStyles::Factory::instance().addStyle("gran", hash, pair_creators[r][k]);
+      Walls::Factory::instance().addStyle("gran", hash, wall_creators[r][k]);
+    }
   }
+  offered_rolling()[tangential_id] = offered;
   // every other combination with the installed models: refused by name
   for (const auto& [surface, sname] : table_of("surface"))
     for (const auto& [normal, nname] : table_of("model"))
       for (const auto& [cohesion, cname] : table_of("cohesion"))
         for (const auto& [rolling, rname] : table_of("rolling_friction")) {
-          if (supported_normal(normal) && surface == SURFACE_DEFAULT && cohesion == COHESION_OFF && rolling == ROLLING_OFF)
+          const bool rolling_offered = std::find(offered.begin(), offered.end(), rolling) != offered.end();
+          if (supported_normal(normal) && surface == SURFACE_DEFAULT && cohesion == COHESION_OFF && rolling_offered)
             continue;
           const int hash = static_cast<int>(hash_of(normal, tangential_id, cohesion, rolling, surface));
           PairStyles::Factory::instance().addStyle("gran", hash, &refuse_pair);

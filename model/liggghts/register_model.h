@@ -10,7 +10,9 @@
 //      stock `liggghts`, or linked into `liggghts-demv`) before any input is read,
 //      that adds the name(s) to the factory and the contact styles model hooke |
 //      hooke/stiffness | hertz | hertz/stiffness with the model (surface default,
-//      cohesion off, rolling_friction off) to the pair and wall factories, under the
+//      cohesion off, rolling_friction off, and for a model with a keyword of its own
+//      (`proposed`) rolling_friction cdt and epsd2 too: LIGGGHTS' rolling models, their
+//      terms booked by the adapter's ledger) to the pair and wall factories, under the
 //      hash LIGGGHTS computes for them (GranStyle::HASHCODE), and, for every other
 //      combination with the installed surface, normal, cohesion and rolling models, a
 //      creator that stops with a LIGGGHTS error naming what is not supported.
@@ -19,6 +21,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <string>
 #include <string_view>
 
@@ -37,37 +40,78 @@ namespace demv::liggghts {
 constexpr int demv_liggghts_id(int index) { return index < 24 ? 40 + index : (index == 24 ? 3 : 5 + (index - 25)); }
 inline constexpr int kMaxPluginModels = 24 + 1 + 35;
 
-/// The contact styles with the model, and the refusals naming `keyword` (register.cpp).
-void register_styles(int tangential_id, std::string_view keyword,
-                     LIGGGHTS::PairStyles::IGranularPairStyle* (*const pair_creators[4])(LAMMPS_NS::LAMMPS*,
-                                                                                          LAMMPS_NS::PairGran*, int64_t),
-                     LIGGGHTS::Walls::IGranularWall* (*const wall_creators[4])(LAMMPS_NS::LAMMPS*, LAMMPS_NS::FixWallGran*,
-                                                                                int64_t));
+using PairCreator = LIGGGHTS::PairStyles::IGranularPairStyle* (*)(LAMMPS_NS::LAMMPS*, LAMMPS_NS::PairGran*, int64_t);
+using WallCreator = LIGGGHTS::Walls::IGranularWall* (*)(LAMMPS_NS::LAMMPS*, LAMMPS_NS::FixWallGran*, int64_t);
+/// The rolling models the plugin offers: off, cdt, epsd2 (LIGGGHTS' ids).
+inline constexpr int kPluginRolling[3] = {LIGGGHTS::ContactModels::ROLLING_OFF, LIGGGHTS::ContactModels::ROLLING_CDT,
+                                          LIGGGHTS::ContactModels::ROLLING_EPSD2};
+inline constexpr demv::RollingModel kPluginRollingModel[3] = {demv::RollingModel::none, demv::RollingModel::cdt,
+                                                              demv::RollingModel::epsd2};
+
+/// The contact styles with the model, by rolling model (kPluginRolling) and normal law; a null creator
+/// (a model without rolling) and every other combination are refused naming `keyword` (register.cpp).
+void register_styles(int tangential_id, std::string_view keyword, const PairCreator pair_creators[3][4],
+                     const WallCreator wall_creators[3][4]);
 /// The names of the tangential models LIGGGHTS itself has (register.cpp), which a model's keyword does not take.
 bool is_stock_tangential(std::string_view name);
 
-template <int Normal, int Id>
+template <int Normal, int Id, int Rolling>
 using DemvModel = LIGGGHTS::ContactModels::ContactModel<
-    LIGGGHTS::ContactModels::GranStyle<Normal, Id, LIGGGHTS::ContactModels::COHESION_OFF,
-                                       LIGGGHTS::ContactModels::ROLLING_OFF, LIGGGHTS::ContactModels::SURFACE_DEFAULT>>;
+    LIGGGHTS::ContactModels::GranStyle<Normal, Id, LIGGGHTS::ContactModels::COHESION_OFF, Rolling,
+                                       LIGGGHTS::ContactModels::SURFACE_DEFAULT>>;
 
-template <int Normal>
-void set_normal_law() {
+template <int Normal, int Rolling>
+void set_laws() {
   using namespace LIGGGHTS::ContactModels;
   demv_normal_law_being_built() =
       (Normal == HOOKE || Normal == HOOKE_STIFFNESS) ? DemvNormalLaw::linear : DemvNormalLaw::hertz;
+  demv_rolling_being_built() = Rolling == ROLLING_CDT     ? demv::RollingModel::cdt
+                               : Rolling == ROLLING_EPSD2 ? demv::RollingModel::epsd2
+                                                          : demv::RollingModel::none;
 }
 
-template <int Normal, int Id>
+template <int Normal, int Id, int Rolling>
 LIGGGHTS::PairStyles::IGranularPairStyle* create_pair(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::PairGran* parent, int64_t hash) {
-  set_normal_law<Normal>();
-  return new LIGGGHTS::PairStyles::Granular<DemvModel<Normal, Id>>(lmp, parent, hash);
+  set_laws<Normal, Rolling>();
+  return new LIGGGHTS::PairStyles::Granular<DemvModel<Normal, Id, Rolling>>(lmp, parent, hash);
 }
 
-template <int Normal, int Id>
+template <int Normal, int Id, int Rolling>
 LIGGGHTS::Walls::IGranularWall* create_wall(LAMMPS_NS::LAMMPS* lmp, LAMMPS_NS::FixWallGran* parent, int64_t hash) {
-  set_normal_law<Normal>();
-  return new LIGGGHTS::Walls::Granular<DemvModel<Normal, Id>>(lmp, parent, hash);
+  set_laws<Normal, Rolling>();
+  return new LIGGGHTS::Walls::Granular<DemvModel<Normal, Id, Rolling>>(lmp, parent, hash);
+}
+
+/// A model with a LIGGGHTS keyword of its own (offered_by, not a stock one: `proposed`) takes the
+/// rolling models too.
+template <class T>
+constexpr bool takes_rolling() {
+  for (const demv::CodeOffer& o : T::offered_by)
+    if (o.code == "liggghts" && o.keyword != "history" && o.keyword != "no_history" && o.keyword != "tan_luding")
+      return true;
+  return false;
+}
+
+/// The creators of model Id with rolling model Rolling, by normal law; null when T does not take it.
+template <class T, int Id, int Rolling>
+constexpr std::array<PairCreator, 4> pair_creators() {
+  using namespace LIGGGHTS::ContactModels;
+  if constexpr (Rolling != ROLLING_OFF && !takes_rolling<T>()) {
+    return {nullptr, nullptr, nullptr, nullptr};
+  } else {
+    return {&create_pair<HOOKE, Id, Rolling>, &create_pair<HOOKE_STIFFNESS, Id, Rolling>,
+            &create_pair<HERTZ, Id, Rolling>, &create_pair<HERTZ_STIFFNESS, Id, Rolling>};
+  }
+}
+template <class T, int Id, int Rolling>
+constexpr std::array<WallCreator, 4> wall_creators() {
+  using namespace LIGGGHTS::ContactModels;
+  if constexpr (Rolling != ROLLING_OFF && !takes_rolling<T>()) {
+    return {nullptr, nullptr, nullptr, nullptr};
+  } else {
+    return {&create_wall<HOOKE, Id, Rolling>, &create_wall<HOOKE_STIFFNESS, Id, Rolling>,
+            &create_wall<HERTZ, Id, Rolling>, &create_wall<HERTZ_STIFFNESS, Id, Rolling>};
+  }
 }
 
 /// Registers model T under id Id when the library is loaded.
@@ -83,13 +127,17 @@ struct RegisterModel {
       keyword = std::string(o.keyword);  // the model's own keyword (`proposed`) names it in the refusals
       factory.addTangentialModel(keyword, Id);
     }
-    static LIGGGHTS::PairStyles::IGranularPairStyle* (*const pairs[4])(LAMMPS_NS::LAMMPS*, LAMMPS_NS::PairGran*, int64_t) = {
-        &create_pair<HOOKE, Id>, &create_pair<HOOKE_STIFFNESS, Id>, &create_pair<HERTZ, Id>,
-        &create_pair<HERTZ_STIFFNESS, Id>};
-    static LIGGGHTS::Walls::IGranularWall* (*const walls[4])(LAMMPS_NS::LAMMPS*, LAMMPS_NS::FixWallGran*, int64_t) = {
-        &create_wall<HOOKE, Id>, &create_wall<HOOKE_STIFFNESS, Id>, &create_wall<HERTZ, Id>,
-        &create_wall<HERTZ_STIFFNESS, Id>};
-    register_styles(Id, keyword, pairs, walls);
+    static constexpr std::array<std::array<PairCreator, 4>, 3> pairs = {
+        pair_creators<T, Id, ROLLING_OFF>(), pair_creators<T, Id, ROLLING_CDT>(), pair_creators<T, Id, ROLLING_EPSD2>()};
+    static constexpr std::array<std::array<WallCreator, 4>, 3> walls = {
+        wall_creators<T, Id, ROLLING_OFF>(), wall_creators<T, Id, ROLLING_CDT>(), wall_creators<T, Id, ROLLING_EPSD2>()};
+    const PairCreator pair_table[3][4] = {{pairs[0][0], pairs[0][1], pairs[0][2], pairs[0][3]},
+                                          {pairs[1][0], pairs[1][1], pairs[1][2], pairs[1][3]},
+                                          {pairs[2][0], pairs[2][1], pairs[2][2], pairs[2][3]}};
+    const WallCreator wall_table[3][4] = {{walls[0][0], walls[0][1], walls[0][2], walls[0][3]},
+                                          {walls[1][0], walls[1][1], walls[1][2], walls[1][3]},
+                                          {walls[2][0], walls[2][1], walls[2][2], walls[2][3]}};
+    register_styles(Id, keyword, pair_table, wall_table);
   }
 };
 

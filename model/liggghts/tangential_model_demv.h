@@ -26,6 +26,12 @@
 //   (contact_book.h). The ledger's history lives in the contact history only
 //   when it is on, and its code is a second instantiation of the evaluation
 //   (`evaluate<true>`), so with the ledger off the inner loop has none of it.
+// With `rolling_friction cdt|epsd2` (LIGGGHTS' own rolling model applies the torque)
+//   and the ledger on, the adapter books the rolling terms per atom (MODEL.md §9.2):
+//   it evaluates the kernel's law (model/kernel/rolling_resistance.h) on the same
+//   inputs as LIGGGHTS' rolling model, keeps its torque in the ledger's history, and
+//   books epsd2's slip work and spring energy at each evaluation (and its spring at
+//   separation), cdt's power trapezoidal at the full steps as the viscous terms.
 // A contact not evaluated at the previous step starts from an empty spring,
 // as a native contact does (a separation that LIGGGHTS did not report). An
 // evaluation with computeflag 0 (compute pair/gran/local re-evaluating the
@@ -39,6 +45,7 @@
 #include "model/engine/model_registry.h"
 #include "model/kernel/contact_frame.h"
 #include "model/kernel/normal_elastic.h"
+#include "model/kernel/rolling_resistance.h"
 #include "model/kernel/tangential_ledger.h"
 
 #include "atom.h"
@@ -62,6 +69,11 @@ inline DemvNormalLaw& demv_normal_law_being_built() {
   static DemvNormalLaw law = DemvNormalLaw::hertz;
   return law;
 }
+/// The rolling model of the contact model being built (register_model.h): what the ledger books.
+inline demv::RollingModel& demv_rolling_being_built() {
+  static demv::RollingModel rolling = demv::RollingModel::none;
+  return rolling;
+}
 
 /// The adapter of kernel model T (its LIGGGHTS id is the specialization's, register_model.h).
 template <class T>
@@ -81,10 +93,15 @@ class DemvTangential : public TangentialModelBase {
   // and the elastic force it left (the spring carried to the next step)
   enum : int { kKtPrev = 0, kDeltaPrev, kN, kFdn = kN + 3, kFv, kPaN = kFv + 3, kPaT, kPfN, kPfT, kPending, kFePrev,
                kLedgerSize = kFePrev + 3 };
+  // with the ledger and a rolling model, after the ledger's: the rolling torque of the last
+  // evaluation, its k_r and rolling rotation w_t, and cdt's power at the half step of the last
+  // evaluation and at the full step before (pending with kPending)
+  enum : int { kMPrev = 0, kKrPrev = 3, kWtPrev, kPaR = kWtPrev + 3, kPfR, kPendingR, kRollingSize };
 
  public:
   DemvTangential(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
-      : TangentialModelBase(lmp, hsetup, c), cmb_(c), normal_law_(demv_normal_law_being_built()) {
+      : TangentialModelBase(lmp, hsetup, c), cmb_(c), normal_law_(demv_normal_law_being_built()),
+        rolling_{demv_rolling_being_built(), 0.0} {
     static const char* axes[3] = {"x", "y", "z"};
     int first = -1;
     for (const demv::HistoryEntry& e : T::history_layout) {
@@ -115,6 +132,14 @@ class DemvTangential : public TangentialModelBase {
                                              "1", "1", "1"};
     ledger_offset_ = hsetup->add_history_value(names[0], flips[0]);
     for (int k = 1; k < kLedgerSize; ++k) hsetup->add_history_value(names[k], flips[k]);
+    if (rolling_.on()) {
+      static const char* rnames[kRollingSize] = {"demv_m_prev_x", "demv_m_prev_y", "demv_m_prev_z", "demv_kr_prev",
+                                                 "demv_wt_prev_x", "demv_wt_prev_y", "demv_wt_prev_z", "demv_pa_r",
+                                                 "demv_pf_r", "demv_pending_r"};
+      static const char* rflips[kRollingSize] = {"1", "1", "1", "0", "1", "1", "1", "0", "0", "0"};
+      rolling_offset_ = hsetup->add_history_value(rnames[0], rflips[0]);
+      for (int k = 1; k < kRollingSize; ++k) hsetup->add_history_value(rnames[k], rflips[k]);
+    }
     demv::liggghts::ledger_atoms().connect(lmp);
     // surfacesClose for pairs just apart, where the separation is booked
     neighbor->register_contact_dist_factor(1.05);
@@ -123,6 +148,10 @@ class DemvTangential : public TangentialModelBase {
   void connectToProperties(PropertyRegistry& registry) override {
     registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
     registry.connect("coeffFrict", coeffFrict_, "tangential_model demv");
+    if (energy_ledger_ && rolling_.on()) {  // the rolling model's coefficient, for the ledger's torque
+      registry.registerProperty("coeffRollFrict", &MODEL_PARAMS::createCoeffRollFrict);
+      registry.connect("coeffRollFrict", coeffRollFrict_, "tangential_model demv (rolling ledger)");
+    }
     if (energy_ledger_ && force->newton_pair == 0 && comm->nprocs > 1 && !comm->ghost_velocity)
       error->all(FLERR, "tangential demv energy_ledger on needs ghost velocities (comm_modify vel yes)");
   }
@@ -150,6 +179,8 @@ class DemvTangential : public TangentialModelBase {
     if (energy_ledger_) {
       double* const l = &scdata.contact_history[ledger_offset_];
       for (int k = 0; k < kLedgerSize; ++k) l[k] = 0.0;
+      if (rolling_offset_ >= 0)
+        for (int k = 0; k < kRollingSize; ++k) scdata.contact_history[rolling_offset_ + k] = 0.0;
     }
   }
 
@@ -226,6 +257,25 @@ class DemvTangential : public TangentialModelBase {
     const V f_prev = vec(l + kFePrev);
     atoms.add(demv::liggghts::kLostAtSeparation, i, j, wall,
               scale * (demv::spring_energy(f_prev, l[kKtPrev]) - 0.5 * demv::dot(f_prev, du)));
+    if (rolling_offset_ >= 0) book_rolling_separation(scdata, scale);
+  }
+
+  /// A rolling spring released at separation (epsd2), or cdt's last power and half a step more.
+  void book_rolling_separation(SurfacesCloseData& scdata, double scale) {
+    double* const r = &scdata.contact_history[rolling_offset_];
+    const V m = vec(r + kMPrev);
+    const double dt = update->dt;
+    auto& atoms = demv::liggghts::ledger_atoms();
+    if (rolling_.has_history()) {
+      if (r[kKrPrev] > 0.0)
+        atoms.add(demv::liggghts::kDissRolling, scdata.i, scdata.j, scdata.is_wall,
+                  scale * (demv::squared_norm(m) / (2.0 * r[kKrPrev]) + 0.5 * demv::dot(m, vec(r + kWtPrev) * dt)));
+      return;
+    }
+    if (r[kPendingR] == 0.0) return;
+    const double pf = 0.5 * (r[kPaR] + demv::dot(m, rolling_rotation_now(scdata.i, scdata.j, scdata.is_wall)));
+    atoms.add(demv::liggghts::kDissRolling, scdata.i, scdata.j, scdata.is_wall,
+              scale * (0.5 * dt * (r[kPfR] + pf) + 0.5 * dt * pf));
   }
 
   /// v_t of the model's arm convention: LIGGGHTS' own (R - delta/2), or the full radii.
@@ -252,6 +302,8 @@ class DemvTangential : public TangentialModelBase {
       if constexpr (Ledger) {
         double* const l = &sidata.contact_history[ledger_offset_];
         for (int k = 0; k < kLedgerSize; ++k) l[k] = 0.0;
+        if (rolling_offset_ >= 0)
+          for (int k = 0; k < kRollingSize; ++k) sidata.contact_history[rolling_offset_ + k] = 0.0;
       }
     }
     h[kLastStep] = step;
@@ -288,7 +340,70 @@ class DemvTangential : public TangentialModelBase {
       add_to(j_forces.delta_F, out.force, -1.0);
       add_to(j_forces.delta_torque, tor, -arm_j);
     }
-    if constexpr (Ledger) book(sidata, out, vt, update_history, scale);
+    if constexpr (Ledger) {
+      book(sidata, out, vt, update_history, scale);
+      if (rolling_offset_ >= 0) book_rolling(sidata, update_history, scale);
+    }
+  }
+
+  /// The relative rotation the rolling torque's power takes: w_i - w_j (a wall: w_i).
+  V rolling_rotation_now(int i, int j, bool wall) const {
+    double** w = atom->omega;
+    return wall ? vec(w[i]) : V(vec(w[i]) - vec(w[j]));
+  }
+
+  /// The rolling slot's ledger terms of one evaluation (MODEL.md §9.2): LIGGGHTS' rolling torque
+  /// recomputed by the kernel's law on the same inputs (rolling_model_cdt.h, rolling_model_epsd2.h).
+  void book_rolling(const SurfacesIntersectData& sidata, bool update_history, double scale) {
+    using namespace demv::liggghts;
+    double* const r = &sidata.contact_history[rolling_offset_];
+    const int i = sidata.i;
+    const int j = sidata.j;
+    const bool wall = sidata.is_wall;
+    demv::RollingInput<double> in;
+    in.n = V(sidata.en[0], sidata.en[1], sidata.en[2]);
+    in.wr = wall ? V(sidata.wr1, sidata.wr2, sidata.wr3) : rolling_rotation_now(i, j, false);
+    in.r_eff = wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+    in.f_elastic = sidata.kn * sidata.deltan;
+    in.f_normal = sidata.Fn;
+    in.kt = sidata.kt;
+    in.dt = update->dt;
+    in.update_history = update_history;
+    demv::RollingParameters p = rolling_;
+    p.mu_r = coeffRollFrict_[sidata.itype][sidata.jtype];
+    V m_prev = vec(r + kMPrev);
+    const V m_start = m_prev;
+    const demv::RollingOutput<double> out = demv::rolling_torque(p, m_prev, in);
+    LedgerAtoms& atoms = ledger_atoms();
+    const double dt = update->dt;
+    if (rolling_.has_history()) {  // epsd2: the spring's energy and the slip work of the step
+      const V wt = in.wr - in.n * demv::dot(in.wr, in.n);
+      if (out.kr > 0.0) {
+        atoms.add(kPeRolling, i, j, wall, scale * demv::squared_norm(out.torque) / (2.0 * out.kr));
+        if (update_history)
+          atoms.add(kDissRolling, i, j, wall,
+                    scale * 0.5 * demv::dot(m_start + out.torque, wt * dt - (out.torque - m_start) / out.kr));
+      }
+      put(r + kMPrev, m_prev);
+      r[kKrPrev] = out.kr;
+      put(r + kWtPrev, wt);
+      return;
+    }
+    // cdt: its power at the full steps (the mean of the half-step powers either side), trapezoidal
+    const V w_now = rolling_rotation_now(i, j, wall);
+    if (update_history) {
+      if (r[kPendingR] != 0.0) {  // the last evaluation's power at its full step, by the trapezoid
+        const double pf = 0.5 * (r[kPaR] + demv::dot(m_start, w_now));
+        atoms.add(kDissRolling, i, j, wall, scale * 0.5 * dt * (r[kPfR] + pf));
+        r[kPfR] = pf;
+      }
+      r[kPaR] = demv::dot(out.torque, w_now);
+      r[kPendingR] = 1.0;
+    } else {
+      r[kPfR] = demv::dot(out.torque, w_now);  // set-up: full-step velocities
+      r[kPendingR] = 0.0;
+    }
+    put(r + kMPrev, out.torque);
   }
 
   void book(const SurfacesIntersectData& sidata, const demv::TangentialOutput<double>& out, const V& vt,
@@ -354,8 +469,11 @@ class DemvTangential : public TangentialModelBase {
   DemvNormalLaw normal_law_;
   T kernel_{};
   double** coeffFrict_ = nullptr;
+  demv::RollingParameters rolling_;  // the contact model's rolling slot (mu_r per type pair: coeffRollFrict_)
+  double** coeffRollFrict_ = nullptr;
   int offset_ = -1;
   int ledger_offset_ = -1;
+  int rolling_offset_ = -1;  // the rolling ledger's history (ledger on, rolling_friction cdt|epsd2)
   bool coulomb_check_total_ = false;
   bool energy_ledger_ = false;
 };
