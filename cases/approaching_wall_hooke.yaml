@@ -17,3 +17,8 @@ walls:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: glass, velocity: [0, 0, 0.2]}
 oracles:
   analytical: [approaching_wall_restitution]
+  cross_code:
+    tolerance: 1.0e-9
+    # LIGGGHTS: a mesh plane moved by fix move/mesh linear (reference/liggghts_input.py); LAMMPS' wall fix
+    # cannot move a plane along its normal at a constant velocity (reference/mapping.py wall_shear)
+    replicas: [liggghts:liggghts_history]

@@ -136,11 +136,14 @@ def read_version(directory: Path, code: str) -> str:
     return f"unknown ({code}: no version line in the log)"
 
 
-def run_code(code: str, script: str, directory: Path, preload=None) -> CodeRun:
-    """Runs the binary on `script` in `directory`; `preload`: a shared library (the plugin) put in LD_PRELOAD."""
+def run_code(code: str, script: str, directory: Path, preload=None, files=None) -> CodeRun:
+    """Runs the binary on `script` in `directory`; `preload`: a shared library (the plugin) put in LD_PRELOAD;
+    `files`: {name: text} the script reads (a mesh), written beside it."""
     binary = find_binary(code)
     directory = Path(directory)
     (directory / INPUT_FILE).write_text(script)
+    for name, text in (files or {}).items():
+        (directory / name).write_text(text)
     env = dict(os.environ)
     if preload:
         env["LD_PRELOAD"] = str(preload)
@@ -190,9 +193,11 @@ CACHE_ENV = "DEMV_REFERENCE_CACHE"
 CACHE_META = "demv-cache.json"
 
 
-def _cache_key(code: str, binary: str, script: str, preload=None) -> str:
+def _cache_key(code: str, binary: str, script: str, preload=None, files=None) -> str:
     st = os.stat(binary)
     parts = [code, os.path.realpath(binary), str(st.st_size), str(st.st_mtime_ns), script]
+    for name, text in sorted((files or {}).items()):
+        parts += [name, text]
     if preload:  # by content: a rebuild that changes nothing in the plugin keeps its runs
         with open(preload, "rb") as f:
             parts += [os.path.realpath(preload), hashlib.sha256(f.read()).hexdigest()]
@@ -203,21 +208,21 @@ def _cache_key(code: str, binary: str, script: str, preload=None) -> str:
     return h.hexdigest()[:32]
 
 
-def run_code_cached(code: str, script: str, directory: Path, preload=None) -> CodeRun:
+def run_code_cached(code: str, script: str, directory: Path, preload=None, files=None) -> CodeRun:
     """run_code, or its earlier result from the cache named by DEMV_REFERENCE_CACHE (copied into
     `directory`). Concurrent callers of one run wait for the first (a lock per run)."""
     root = os.environ.get(CACHE_ENV)
     if not root:
-        return run_code(code, script, directory, preload)
+        return run_code(code, script, directory, preload, files)
     binary = find_binary(code)
     root = Path(root)
     root.mkdir(parents=True, exist_ok=True)
-    key = _cache_key(code, binary, script, preload)
+    key = _cache_key(code, binary, script, preload, files)
     entry = root / key
     with open(root / f"{key}.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not (entry / CACHE_META).exists():
-            run = run_code(code, script, directory, preload)
+            run = run_code(code, script, directory, preload, files)
             tmp = root / f".{key}.partial"
             shutil.rmtree(tmp, ignore_errors=True)
             shutil.copytree(directory, tmp)

@@ -93,6 +93,7 @@ class Dialect:
     atom_format: str               # the per-atom dump's number format (`dump_modify d sort id format ...`)
     pair_dump: List[str]           # computes and dump of the pairs
     thermo: List[str]              # computes and thermo_style
+    bins: bool = False             # bins in the neighbour search whatever the particle count (LIGGGHTS' mesh walls)
 
 
 def script(case, d: Dialect) -> str:
@@ -110,7 +111,7 @@ def script(case, d: Dialect) -> str:
         command("region", f"domain block {num(lo[0])} {num(hi[0])} {num(lo[1])} {num(hi[1])} {num(lo[2])} "
                           f"{num(hi[2])} units box"),
         command("create_box", f"{d.ntypes} domain"),
-        command("neighbor", f"{num(neighbor_skin(case))} {neighbor_style(case)}"),
+        command("neighbor", f"{num(neighbor_skin(case))} {'bin' if d.bins else neighbor_style(case)}"),
         command("neigh_modify", "delay 0 every 1 check yes"),
         "",
     ]

@@ -13,8 +13,8 @@ the whole history; the converter checks it against the dumped positions (run_ref
 `compute wall/gran/local` is not used: in 3.8.0 it refuses primitive walls.
 """
 from .exact_inputs import num
-from .mapping import wall_shear
-from .input_common import PAIRS_DUMP, TRAJECTORY_COLUMNS, Dialect, axis_plane, command
+from .mapping import mesh_motion, wall_shear
+from .input_common import PAIRS_DUMP, TRAJECTORY_COLUMNS, Dialect, axis_plane, command, run_box
 from .input_common import script as skeleton
 
 #: the plugin's contact history after the model's own values (model/liggghts/tangential_model_demv.h):
@@ -45,6 +45,44 @@ def wall_fix_id(w: int) -> str:
     return f"w{w}"
 
 
+def mesh_file(w: int) -> str:
+    """The STL of wall w when LIGGGHTS runs it as a mesh plane (mesh_motion)."""
+    return f"wall_{w}.stl"
+
+
+def mesh_files(case):
+    """{file name: ASCII STL} of the walls LIGGGHTS runs as mesh planes: a moving plane along its normal
+    (mesh_motion), a square of two triangles in the plane covering the run box's extent across it (the
+    contacts of the case's particles are inside it), its normal the wall's."""
+    lo, hi = run_box(case)
+    files = {}
+    for w in case.walls:
+        if mesh_motion(w) is None:
+            continue
+        plane = axis_plane(w)
+        a, b = [k for k in range(3) if k != plane.axis]
+
+        def node(ua, ub):
+            x = [0.0, 0.0, 0.0]
+            x[plane.axis], x[a], x[b] = plane.position, ua, ub
+            return x
+        corners = [node(lo[a], lo[b]), node(hi[a], lo[b]), node(hi[a], hi[b]), node(lo[a], hi[b])]
+        n = [0.0, 0.0, 0.0]
+        n[plane.axis] = float(plane.sign)
+        # counter-clockwise seen from the side the wall's normal points to: the corners run from +e_a to
+        # +e_b, whose cross product is +e_axis for (a, b) = (0, 1) or (1, 2) and -e_axis for (0, 2)
+        forward = ((a, b) in ((0, 1), (1, 2))) == (plane.sign > 0)
+        tris = [(0, 1, 2), (0, 2, 3)] if forward else [(0, 2, 1), (0, 3, 2)]
+        lines = [f"solid wall_{w.index}"]
+        for t in tris:
+            lines += [f"  facet normal {num(n[0])} {num(n[1])} {num(n[2])}", "    outer loop"]
+            lines += [f"      vertex {num(corners[k][0])} {num(corners[k][1])} {num(corners[k][2])}" for k in t]
+            lines += ["    endloop", "  endfacet"]
+        lines.append(f"endsolid wall_{w.index}")
+        files[mesh_file(w.index)] = "\n".join(lines) + "\n"
+    return files
+
+
 def wall_history_columns(w: int, history_size: int):
     return [f"f_history_{wall_fix_id(w)}[{k}]" for k in range(1, history_size + 1)]
 
@@ -54,7 +92,8 @@ def atom_columns(case, history_size: int = 3):
     for w in case.walls:
         fid = wall_fix_id(w.index)
         cols += [f"f_force_{fid}[{k}]" for k in (1, 2, 3)]
-        cols += wall_history_columns(w.index, history_size)
+        if mesh_motion(w) is None:  # a mesh wall keeps its contacts' history per triangle, not per atom
+            cols += wall_history_columns(w.index, history_size)
     return cols
 
 
@@ -78,12 +117,21 @@ def script(case, mapping) -> str:
         model += f" rolling_friction {mapping.rolling}"
     contact = ["# materials and contact parameters (liggghts_mapping.py)"] + material_fixes(mapping)
     contact += [f"pair_style gran {model} {settings}", "pair_coeff * *"]
-    walls = ["# walls: primitive planes, the force of the step stored per atom (store_force)"] if case.walls else []
+    walls = ["# walls: primitive planes (a plane moving along its normal: a mesh plane moved by fix move/mesh),",
+             "# the force of the step stored per atom (store_force)"] if case.walls else []
     for w in case.walls:
         plane = axis_plane(w)
-        shear = wall_shear(w)  # a belt: the plane moves in itself (MODEL.md §7.8)
+        fid = wall_fix_id(w.index)
+        velocity = mesh_motion(w)
+        if velocity is not None:  # along its normal: a mesh plane moved at constant velocity (MODEL.md §7.8)
+            walls += [f"fix mesh_{fid} all mesh/surface file {mesh_file(w.index)} type {mapping.wall_type[w.index]}",
+                      f"fix move_{fid} all move/mesh mesh mesh_{fid} linear "
+                      + " ".join(num(c) for c in velocity),
+                      f"fix {fid} all wall/gran {model} mesh n_meshes 1 meshes mesh_{fid} store_force yes {settings}"]
+            continue
+        shear = wall_shear(w, "liggghts")  # a belt: the plane moves in itself (MODEL.md §7.8)
         motion = f" shear {shear[0]} {num(shear[1])}" if shear else ""
-        walls.append(f"fix {wall_fix_id(w.index)} all wall/gran {model} primitive type {mapping.wall_type[w.index]} "
+        walls.append(f"fix {fid} all wall/gran {model} primitive type {mapping.wall_type[w.index]} "
                      f"{plane.name} {num(plane.position)}{motion} store_force yes {settings}")
     h = mapping.history_size
     cols = atom_columns(case, h)
@@ -101,7 +149,8 @@ def script(case, mapping) -> str:
                    + " ".join(f"c_cpl[{k}]" for k in range(1, 3 + h + 1))
                    + f" c_cpl[{3 + contact_history_values(mapping) + 1}]",
                    'dump_modify dl format "%.0f %.0f %.0f' + " %.16e" * (h + 1) + '"'],
-        thermo=thermo_lines(mapping)))
+        thermo=thermo_lines(mapping),
+        bins=any(mesh_motion(w) is not None for w in case.walls)))  # LIGGGHTS: mesh walls need bins
 
 
 #: the plugin's per-atom ledger vectors (model/liggghts/ledger_atoms.h), in energy.csv's order

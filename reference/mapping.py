@@ -59,19 +59,31 @@ def refuse_domain(code, case) -> None:
         raise HarnessError(why)
 
 
-def wall_shear(wall):
+def mesh_motion(wall):
+    """The velocity of a wall that moves along its normal (LIGGGHTS: a mesh plane moved by `fix move/mesh
+    ... linear`, MODEL.md §7.8), None for a wall at rest or a belt (a velocity in its plane)."""
+    if not wall.moving:
+        return None
+    v = [float(c) for c in wall.velocity]
+    return v if v[axis_plane(wall).axis] != 0.0 else None
+
+
+def wall_shear(wall, code="lammps"):
     """(axis letter, speed) of a belt the codes express as `fix wall/gran ... shear DIM V` (LAMMPS and
-    LIGGGHTS: a primitive plane moving in its own plane along one axis), None for a wall at rest; a
-    HarnessError for a motion they cannot express."""
+    LIGGGHTS: a primitive plane moving in its own plane along one axis), None for a wall at rest, or (LIGGGHTS)
+    for a wall that moves along its normal (mesh_motion); a HarnessError for a motion the code cannot express."""
     if not wall.moving:
         return None
     v = [float(c) for c in wall.velocity]
     plane = axis_plane(wall)
     moving_axes = [k for k in range(3) if v[k] != 0.0]
     if plane.axis in moving_axes:
-        raise HarnessError(f"walls.{wall.index}.velocity {v} moves the plane along its normal: the adapters map "
-                           "only a belt (a velocity in the plane, `fix wall/gran ... shear`); LAMMPS `wiggle` and "
-                           "LIGGGHTS `fix move/mesh` are not mapped; run it with --code native")
+        if code == "liggghts":
+            return None  # a mesh plane moved by fix move/mesh (mesh_motion)
+        raise HarnessError(f"walls.{wall.index}.velocity {v} moves the plane along its normal: LAMMPS' wall fix "
+                           "moves a plane only in itself (`shear`) or sinusoidally (`wiggle`, not a constant "
+                           "velocity); run it with --code native or --code liggghts (a mesh plane moved by "
+                           "`fix move/mesh ... linear`)")
     if len(moving_axes) != 1:
         raise HarnessError(f"walls.{wall.index}.velocity {v}: `fix wall/gran ... shear` moves a plane along one "
                            "axis only; run it with --code native")
@@ -113,15 +125,15 @@ def rolling_problem(code, case, plugin=None):
 
 
 def refuse_moving_walls(code, case) -> None:
-    """A moving wall the codes cannot express (wall_shear) is refused with the reason."""
+    """A moving wall the code cannot express (wall_shear) is refused with the reason."""
     for w in case.walls:
-        wall_shear(w)
+        wall_shear(w, code)
 
 
-def moving_wall_problem(case):
-    """Why the reference codes cannot run the case's moving walls, or None."""
+def moving_wall_problem(case, code="lammps"):
+    """Why `code` cannot run the case's moving walls, or None."""
     try:
-        refuse_moving_walls("reference", case)
+        refuse_moving_walls(code, case)
     except HarnessError as e:
         return str(e)
     return None

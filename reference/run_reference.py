@@ -36,6 +36,7 @@ from . import code_runner, lammps_input, lammps_mapping, liggghts_input, liggght
 from .dumps import DumpError, per_atom_arrays, read_dump
 from .input_common import ATOMS_DUMP, PAIRS_DUMP, TRAJECTORY_COLUMNS
 from .mapping import MAPPING_FILE, notes_markdown
+from .mapping import mesh_motion as mapping_mesh_motion
 
 STEPS_FILE = "steps.demv"
 #: the dumped overlap of a LIGGGHTS pair must be R_i + R_j - |x_i - x_j| of the dumped positions to this
@@ -107,7 +108,10 @@ def load_liggghts(case, mapping, directory):
     for w in case.walls:
         fid = liggghts_input.wall_fix_id(w.index)
         wall_force[w.index] = per_atom_arrays(atoms, nump, n, [f"f_force_{fid}[{k}]" for k in (1, 2, 3)])
-        wall_history[w.index] = per_atom_arrays(atoms, nump, n, liggghts_input.wall_history_columns(w.index, h))
+        if mapping_mesh_motion(w) is None:
+            wall_history[w.index] = per_atom_arrays(atoms, nump, n, liggghts_input.wall_history_columns(w.index, h))
+        else:  # a mesh wall keeps its contacts' history per triangle: none in the dump (MODEL.md §7.8)
+            wall_history[w.index] = np.zeros((n + 1, nump, h))
     pairs_dump = read_dump(directory / PAIRS_DUMP)
     if len(pairs_dump.columns) != len(liggghts_input.pair_columns(h)):
         raise DumpError(f"{pairs_dump.path}: {len(pairs_dump.columns)} columns, expected "
@@ -199,7 +203,8 @@ def run(case_path, code, overrides, out_dir, quiet=False, plugin=False):
     work = Path(tempfile.mkdtemp(prefix=f"demv-{code}-{case.name}-"))
     keep = bool(os.environ.get("DEMV_KEEP_REFERENCE_RUN"))
     try:
-        code_run = code_runner.run_code_cached(code, script, work, preload)
+        files = liggghts_input.mesh_files(case) if code == "liggghts" else {}
+        code_run = code_runner.run_code_cached(code, script, work, preload, files)
         try:
             data = load_liggghts(case, mapping, work) if code == "liggghts" else load_lammps(case, mapping, work)
         except DumpError as e:

@@ -47,8 +47,8 @@ def run_case(case, out_dir: Path, codes=("native", "liggghts", "lammps"), models
     oracles.energy_models(registry.models())  # an exception the registry refutes is refused before any run
     rc = resolve(case, [])
     resolved = rc.raw  # demv resolve's JSON
-    if moving_wall_problem(rc):  # a wall motion the codes cannot express (reference/mapping.py): native only
-        codes = tuple(c for c in codes if c == "native")
+    # a wall motion a code cannot express (reference/mapping.py): not run there
+    codes = tuple(c for c in codes if c == "native" or not moving_wall_problem(rc, c))
     specs = case_runs.plan(rc.pair(0, 0), codes, models)
     # a declared replica the plan does not run (liggghts:demv/MODEL: the model through the LIGGGHTS plugin)
     specs += [RunSpec(rep.code, rep.model, plugin=rep.plugin) for rep in oracles.replicas

@@ -123,6 +123,7 @@ class Replayer {
     const bool update = k > 0;
     const double half = 0.5 * s_.dt;
     auto& ps = s_.particles;
+    s_.set_wall_time(static_cast<double>(k) * s_.dt);  // a moving wall where it was at the step's force time
     for (std::size_t p = 0; p < ps.size(); ++p) {
       const ReplayStep::Atom& a = d.atoms[p];
       ps[p].x = a.x;
