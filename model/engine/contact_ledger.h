@@ -69,7 +69,7 @@ class ContactLedger<false> {
   void begin_pass() {}
   template <class Get>
   void add_pass(std::size_t, Get&&, bool, int, double) {}
-  void set_rolling(double, double) {}
+  void set_rolling(double, double, double) {}
   const EnergyLedger* view() const { return nullptr; }
 };
 
@@ -187,10 +187,12 @@ class ContactLedger<true> {
     ledger_.pe_tangential = pass_[1];
   }
 
-  /// The rolling slot's terms (rolling_stage.h), after the step's state energies.
-  void set_rolling(double diss, double pe) {
+  /// The rolling slot's terms (rolling_stage.h), after the step's state energies: its running
+  /// dissipation, its springs' energy and the coupling its springs add this step.
+  void set_rolling(double diss, double pe, double coupling_of_step) {
     ledger_.diss_rolling = diss;
     ledger_.pe_rolling = pe;
+    ledger_.coupling += coupling_of_step;
   }
 
   const EnergyLedger* view() const { return &ledger_; }

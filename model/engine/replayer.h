@@ -148,7 +148,8 @@ class Replayer {
       book_.update_state_energy();
       if (kUseRotation && rolling_.on()) {
         rolling_.book_power(s_, /*setup=*/!update);
-        book_.ledger().set_rolling(rolling_.diss_rolling(), rolling_.pe_rolling());
+        book_.ledger().set_rolling(rolling_.diss_rolling(), rolling_.pe_rolling(),
+                                   update ? rolling_.coupling_of_pass() : 0.0);
       }
     }
     book_.publish(observer, k);

@@ -5,6 +5,7 @@
 
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
+#include "../kernel/tangential_ledger.h"
 
 namespace demv {
 
@@ -53,6 +54,8 @@ void RollingStage::add(Scene& s, std::size_t i, long j, double r_eff, double m_e
       if (update_history) {  // the slip of the step: the relative rotation less the spring's own
         const V3<double> elastic = (out.torque - m_start) / out.kr;
         diss_ += 0.5 * dot(m_start + out.torque, wt * s.dt - elastic);
+        // k_r changing with the torque held (Hertz): booked in coupling as the tangential spring's (§5.1)
+        coupling_ += coupling_increment(squared_norm(m_start), spring->kr, out.kr);
       }
     }
     spring->torque = m_prev;  // advanced only when the history advances (epsd2_torque)

@@ -14,6 +14,7 @@
 // that does not evaluate the contact (LIGGGHTS' surfacesClose zeroes it).
 // Ledger (MODEL.md §9.2):
 //   pe_rolling    = sum |M|^2 / (2 k_r) over the rolling springs (epsd2; 0 for cdt)
+//   coupling     += -|M_prev|^2/2 (1/k_r - 1/k_r,prev)  (epsd2: k_r changing with M held, as §5.1's)
 //   diss_rolling += 1/2 (M_start + M_end) . (w_t dt - (M_end - M_start) / k_r)      (epsd2 spring)
 //                 + |M|^2 / (2 k_r) + 1/2 M . w_t dt                                 (epsd2 at separation)
 //                 + dt/2 (P(t - dt) + P(t)),  P = M . (w_i - w_j)                    (cdt: all its work)
@@ -42,6 +43,7 @@ class RollingStage {
     ++pass_;
     evaluated_.clear();
     pe_ = 0.0;
+    coupling_ = 0.0;
   }
 
   /// Contact (i, j) (j < 0: wall -1 - j) of this pass, with its R*, m* and parameters: its torque
@@ -58,6 +60,8 @@ class RollingStage {
 
   double diss_rolling() const { return diss_; }
   double pe_rolling() const { return pe_; }
+  /// This pass's coupling of the rolling springs: -|M_prev|^2/2 (1/k_r - 1/k_r,prev) (epsd2 with Hertz).
+  double coupling_of_pass() const { return coupling_; }
 
  private:
   struct Spring {
@@ -81,6 +85,7 @@ class RollingStage {
   std::unordered_map<std::uint64_t, Spring> springs_;  // epsd2
   std::vector<Evaluated> evaluated_;                  // this pass's torques (cdt's power)
   double pe_ = 0.0;
+  double coupling_ = 0.0;  // this pass's
   double diss_ = 0.0;
   double power_ = 0.0;  // cdt's power at the last full step
 };

@@ -345,7 +345,7 @@ class Stepper {
   void book_rolling(bool setup) {
     if (!rolling_on_) return;
     rolling_.book_power(s_, setup);
-    book_.ledger().set_rolling(rolling_.diss_rolling(), rolling_.pe_rolling());
+    book_.ledger().set_rolling(rolling_.diss_rolling(), rolling_.pe_rolling(), setup ? 0.0 : rolling_.coupling_of_pass());
   }
 
   /// Opens the record of a candidate at its first touch (its slot, cleared when the record closes).

@@ -85,7 +85,7 @@ foreach(case oblique_binary_45 oblique_wall_30 oblique_wall_60 oblique_binary_45
 endforeach()
 # The plugin's own ledger (its per-atom demv_* vectors) against the native book
 # of the same run (model/liggghts/tests/ledger_vs_replay.py), with rolling_friction cdt and epsd2 too.
-foreach(case ${DEMV_PLUGIN_CASES} rolling_sphere_cdt_hooke rolling_sphere_epsd2_hooke oblique_binary_45_hooke_cdt
+foreach(case ${DEMV_PLUGIN_CASES} rolling_sphere_cdt_hooke rolling_sphere_epsd2_hooke oblique_binary_45_epsd2 oblique_binary_45_hooke_cdt
         oblique_binary_45_hooke_epsd2)
   add_test(NAME liggghts-plugin.ledger.${case}
     COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/ledger_vs_replay.py ${PROJECT_SOURCE_DIR}/cases/${case}.yaml)

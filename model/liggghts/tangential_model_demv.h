@@ -380,9 +380,12 @@ class DemvTangential : public TangentialModelBase {
       const V wt = in.wr - in.n * demv::dot(in.wr, in.n);
       if (out.kr > 0.0) {
         atoms.add(kPeRolling, i, j, wall, scale * demv::squared_norm(out.torque) / (2.0 * out.kr));
-        if (update_history)
+        if (update_history) {
           atoms.add(kDissRolling, i, j, wall,
                     scale * 0.5 * demv::dot(m_start + out.torque, wt * dt - (out.torque - m_start) / out.kr));
+          atoms.add(kCoupling, i, j, wall,
+                    scale * demv::coupling_increment(demv::squared_norm(m_start), r[kKrPrev], out.kr));
+        }
       }
       put(r + kMPrev, m_prev);
       r[kKrPrev] = out.kr;
