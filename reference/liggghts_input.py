@@ -20,7 +20,7 @@ from .input_common import script as skeleton
 #: the plugin's contact history after the model's own values (model/liggghts/tangential_model_demv.h):
 #: the step of the last evaluation (kLastStep), then with energy_ledger on the ledger's values (kLedgerSize)
 PLUGIN_STAMP_VALUES = 1
-PLUGIN_LEDGER_VALUES = 17
+PLUGIN_LEDGER_VALUES = 21
 
 
 def contact_history_values(mapping) -> int:
@@ -102,7 +102,7 @@ def script(case, mapping) -> str:
 
 #: the plugin's per-atom ledger vectors (model/liggghts/ledger_atoms.h), in energy.csv's order
 LEDGER_FIXES = ["pe_normal", "pe_tangential", "coupling", "diss_normal", "diss_tangential", "diss_friction",
-                "lost_at_separation"]
+                "lost_at_separation", "work_by_walls"]
 
 
 def thermo_lines(mapping):

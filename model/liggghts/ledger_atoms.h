@@ -13,6 +13,9 @@
 //                                        the full-step velocity is the mean of the
 //                                        half-step velocities either side
 //     lost_at_separation                 at the first step out of contact (§5.4)
+//     work_by_walls                      a wall contact's: the work the wall did on
+//                                        the atom, trapezoidal rule of F . U at the
+//                                        full steps (§7.8; 0 for a wall at rest)
 // Each vector is a `fix property/atom` with the ID demv_<term> (created when the
 // first contact model with `energy_ledger on` is defined), so it migrates with
 // its atom between ranks.
@@ -37,12 +40,13 @@ enum LedgerTerm {
   kDissTangential,
   kDissFriction,
   kLostAtSeparation,
+  kWorkByWalls,
   kLedgerTerms
 };
 
 inline constexpr std::array<const char*, kLedgerTerms> kLedgerFixIds = {
     "demv_pe_normal",       "demv_pe_tangential",   "demv_coupling",          "demv_diss_normal",
-    "demv_diss_tangential", "demv_diss_friction",   "demv_lost_at_separation"};
+    "demv_diss_tangential", "demv_diss_friction",   "demv_lost_at_separation", "demv_work_by_walls"};
 
 /// The per-atom ledger vectors of one LIGGGHTS instance.
 class LedgerAtoms {

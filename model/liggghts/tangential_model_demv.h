@@ -23,7 +23,15 @@
 //   |F_e|^2/(2 k_t), coupling and diss_friction (tangential_ledger.h), the
 //   viscous power -F_d n . v_r - F_v . v_t at the full steps, trapezoidal,
 //   lost_at_separation = |F_prev|^2/(2 k_t,prev) - 1/2 F_prev . v_t dt
-//   (contact_book.h). The ledger's history lives in the contact history only
+//   (contact_book.h), and at a wall work_by_walls, the trapezoid dt/2 (P(t - dt)
+//   + P(t)) of the wall's power P = F . U on the atom (F = F_n n + F_t, U =
+//   sidata.v_j, the wall surface's velocity at the contact: `shear`'s velocity,
+//   or the nodes' velocities of `fix move/mesh` interpolated, which move/mesh
+//   sets after moving the mesh to the step's position, so P(t) is a full-step
+//   value and is booked at the evaluation, as the native ledger does; the last
+//   power counts half a step more at the separation). The viscous power and
+//   the separation term take the velocity relative to the wall's U of the
+//   evaluation they belong to (kept in the ledger's history). The ledger's history lives in the contact history only
 //   when it is on, and its code is a second instantiation of the evaluation
 //   (`evaluate<true>`), so with the ledger off the inner loop has none of it.
 // A contact not evaluated at the previous step starts from an empty spring,
@@ -78,9 +86,10 @@ class DemvTangential : public TangentialModelBase {
   // the normal of the last evaluation, its applied normal damping force and
   // tangential viscous force, their power with the half-step velocities of
   // that evaluation, the full-step power of the step before, a pending flag,
-  // and the elastic force it left (the spring carried to the next step)
+  // and the elastic force it left (the spring carried to the next step); at a
+  // wall the wall's velocity at the contact of that evaluation and its power on the atom
   enum : int { kKtPrev = 0, kDeltaPrev, kN, kFdn = kN + 3, kFv, kPaN = kFv + 3, kPaT, kPfN, kPfT, kPending, kFePrev,
-               kLedgerSize = kFePrev + 3 };
+               kUWall = kFePrev + 3, kPWall = kUWall + 3, kLedgerSize };
 
  public:
   DemvTangential(LAMMPS* lmp, IContactHistorySetup* hsetup, class ContactModelBase* c)
@@ -110,9 +119,11 @@ class DemvTangential : public TangentialModelBase {
     static const char* names[kLedgerSize] = {"demv_kt_prev", "demv_delta_prev", "demv_n_x", "demv_n_y", "demv_n_z",
                                              "demv_fdn", "demv_fv_x", "demv_fv_y", "demv_fv_z", "demv_pa_n",
                                              "demv_pa_t", "demv_pf_n", "demv_pf_t", "demv_pending",
-                                             "demv_fe_prev_x", "demv_fe_prev_y", "demv_fe_prev_z"};
+                                             "demv_fe_prev_x", "demv_fe_prev_y", "demv_fe_prev_z",
+                                             "demv_u_wall_x", "demv_u_wall_y", "demv_u_wall_z", "demv_p_wall"};
+    // u_wall and p_wall are a wall contact's only (0 for a pair): no pair order to flip with
     static const char* flips[kLedgerSize] = {"0", "0", "1", "1", "1", "0", "1", "1", "1", "0", "0", "0", "0", "0",
-                                             "1", "1", "1"};
+                                             "1", "1", "1", "0", "0", "0", "0"};
     ledger_offset_ = hsetup->add_history_value(names[0], flips[0]);
     for (int k = 1; k < kLedgerSize; ++k) hsetup->add_history_value(names[k], flips[k]);
     demv::liggghts::ledger_atoms().connect(lmp);
@@ -179,13 +190,17 @@ class DemvTangential : public TangentialModelBase {
   }
 
   /// Relative velocity at the contact with the atoms' current velocities and the
-  /// geometry of an earlier evaluation, with the model's arms (a wall is at rest).
-  demv::ContactVelocity<double> velocity_now(int i, int j, bool wall, const demv::ContactFrame<double>& f) const {
+  /// geometry of an earlier evaluation (ledger history l), with the model's arms;
+  /// a wall moves with the velocity U it had at that evaluation (0 at rest: v_i - 0
+  /// is v_i, bit for bit) and does not rotate (LIGGGHTS' v_t at a wall has no omega_j).
+  demv::ContactVelocity<double> velocity_now(int i, int j, bool wall, const demv::ContactFrame<double>& f,
+                                             const double* l) const {
     double** v = atom->v;
     double** w = atom->omega;
     const V zero{};
     const demv::ContactArms<double> arms = demv::contact_arms(f, T::arms);
-    return demv::contact_velocity(f, arms, vec(v[i]), wall ? zero : vec(v[j]), vec(w[i]), wall ? zero : vec(w[j]));
+    return demv::contact_velocity(f, arms, vec(v[i]), wall ? vec(l + kUWall) : vec(v[j]), vec(w[i]),
+                                  wall ? zero : vec(w[j]));
   }
 
   /// The pending viscous power of the last evaluation at its full step (the
@@ -193,7 +208,7 @@ class DemvTangential : public TangentialModelBase {
   void book_pending_viscous(int i, int j, bool wall, double ri, double rj, double* l, double scale) {
     if (l[kPending] == 0.0) return;
     const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], ri, rj, wall);
-    const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f);
+    const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f, l);
     const double pb_n = -l[kFdn] * cv.vn;
     const double pb_t = -demv::dot(vec(l + kFv), cv.vt);
     const double pf_n = 0.5 * (l[kPaN] + pb_n);
@@ -209,16 +224,19 @@ class DemvTangential : public TangentialModelBase {
 
   void book_separation(SurfacesCloseData& scdata) {
     double* const l = &scdata.contact_history[ledger_offset_];
-    if (l[kPending] == 0.0) return;
     const int i = scdata.i;
     const int j = scdata.j;
     const bool wall = scdata.is_wall;
+    auto& atoms = demv::liggghts::ledger_atoms();
+    // the wall's last power counts half a step more (contact_ledger.h add_pass: it leaves the sum);
+    // P was booked with its scale, and is 0 for a wall at rest
+    if (wall) atoms.add(demv::liggghts::kWorkByWalls, i, j, wall, 0.5 * update->dt * l[kPWall]);
+    if (l[kPending] == 0.0) return;
     const double scale = wall ? scdata.area_ratio : 1.0;
     const double rj = wall ? 0.0 : atom->radius[j];
     const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], atom->radius[i], rj, wall);
-    const V du = update->dt * velocity_now(i, j, wall, f).vt;
+    const V du = update->dt * velocity_now(i, j, wall, f, l).vt;
     book_pending_viscous(i, j, wall, atom->radius[i], rj, l, scale);
-    auto& atoms = demv::liggghts::ledger_atoms();
     // the last full-step power counts half a step more (contact_book.h end_broken)
     const double half_dt = 0.5 * update->dt;
     atoms.add(demv::liggghts::kDissNormal, i, j, wall, scale * half_dt * l[kPfN]);
@@ -319,7 +337,7 @@ class DemvTangential : public TangentialModelBase {
     } else if (l[kPending] != 0.0) {
       // set-up of a later run: the velocities are the full-step ones
       const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], sidata.radi, rj, wall);
-      const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f);
+      const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f, l);
       const double pf_n = -l[kFdn] * cv.vn;
       const double pf_t = -demv::dot(vec(l + kFv), cv.vt);
       atoms.add(kDissNormal, i, j, wall, scale * 0.5 * update->dt * (l[kPfN] + pf_n));
@@ -341,6 +359,16 @@ class DemvTangential : public TangentialModelBase {
       l[kPfN] = pa_n;
       l[kPfT] = pa_t;
       l[kPending] = 0.0;
+    }
+    if (wall) {
+      // the wall's power on the atom, P = F . U with the contact's whole force (normal + tangential) and the
+      // wall's velocity at the contact; trapezoid dt/2 (P(t - dt) + P(t)) at the steps that advance the
+      // history, the set-up pass only sets P (contact_ledger.h add_pass); exactly 0 for a wall at rest
+      const V u_wall = vec(sidata.v_j);
+      const double p_wall = scale * demv::dot(sidata.Fn * V(sidata.en[0], sidata.en[1], sidata.en[2]) + out.force, u_wall);
+      if (update_history) atoms.add(kWorkByWalls, i, j, wall, 0.5 * update->dt * (l[kPWall] + p_wall));
+      l[kPWall] = p_wall;
+      put(l + kUWall, u_wall);
     }
     l[kKtPrev] = kt;
     l[kDeltaPrev] = delta;

@@ -5,10 +5,12 @@ energy.csv, model/engine/contact_book.h).
     /usr/bin/python3 model/liggghts/tests/ledger_vs_replay.py CASE.yaml [--set KEY=VALUE ...] [--tolerance 1e-12]
 
 Runs `harness run CASE --code liggghts --set contact.tangential=proposed` with the
-LIGGGHTS run kept, reads the thermo lines of its log (c_demvledger[1..7], every
+LIGGGHTS run kept, reads the thermo lines of its log (c_demvledger[1..8], every
 tenth of the run; reference/liggghts_input.py) and compares each term with
 energy.csv, relative to |E0|: pe_normal, pe_tangential, coupling, diss_friction,
-lost_at_separation at the same step; diss_normal and diss_tangential, which the
+lost_at_separation and work_by_walls (0 with walls at rest, the belt's work on a
+belt: the wall's power F . U is a full-step value, booked at the evaluation) at
+the same step; diss_normal and diss_tangential, which the
 plugin books one step late (model/liggghts/README.md), with the step before.
 Exit 0 when every difference is within --tolerance.
 """
@@ -24,7 +26,7 @@ import pandas as pd
 
 REPO = Path(__file__).resolve().parents[3]
 TERMS = ["pe_normal", "pe_tangential", "coupling", "diss_normal", "diss_tangential", "diss_friction",
-         "lost_at_separation"]
+         "lost_at_separation", "work_by_walls"]
 LATE = {"diss_normal", "diss_tangential"}
 
 
