@@ -91,6 +91,12 @@ foreach(case ${DEMV_PLUGIN_CASES})
   set_tests_properties(liggghts-plugin.ledger.${case} PROPERTIES LABELS liggghts-plugin
     ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+# The plugin's demv_work_by_walls on a belt (primitive `shear`, a mesh moved by `fix move/mesh linear`)
+# against 2U/7, 5U/7, 2/7 m U^2, m U dv, and against the same runs in the belt's frame
+# (model/liggghts/tests/belt_work.py, a few seconds).
+add_test(NAME liggghts-plugin.belt_work
+  COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/belt_work.py --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so)
+set_tests_properties(liggghts-plugin.belt_work PROPERTIES LABELS liggghts-plugin ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # A settle of 1000 spheres on a wall on 1 and 2 MPI ranks (model/liggghts/tests/settle_ranks.py).
 add_test(NAME liggghts-plugin.settle_1_and_2_ranks
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 10000
