@@ -97,6 +97,13 @@ endforeach()
 add_test(NAME liggghts-plugin.belt_work
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/belt_work.py --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so)
 set_tests_properties(liggghts-plugin.belt_work PROPERTIES LABELS liggghts-plugin ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The same on the belt (a primitive plane with `shear`): work_by_walls at the same step as the native book's,
+# every step in energy.csv for the one-step-late viscous terms.
+add_test(NAME liggghts-plugin.ledger.belt_sphere_hooke
+  COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/ledger_vs_replay.py ${PROJECT_SOURCE_DIR}/cases/belt_sphere_hooke.yaml
+          --set output.every=1)
+set_tests_properties(liggghts-plugin.ledger.belt_sphere_hooke PROPERTIES LABELS liggghts-plugin
+  ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 # A settle of 1000 spheres on a wall on 1 and 2 MPI ranks (model/liggghts/tests/settle_ranks.py).
 add_test(NAME liggghts-plugin.settle_1_and_2_ranks
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 10000
