@@ -104,6 +104,11 @@ add_test(NAME liggghts-plugin.ledger.belt_sphere_hooke
           --set output.every=1)
 set_tests_properties(liggghts-plugin.ledger.belt_sphere_hooke PROPERTIES LABELS liggghts-plugin
   ENVIRONMENT "DEMV_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+# The rotating drum's balance (examples/drum.in, 684 spheres, 0.1 s, one rank) converges with dt: residual(dt/2)
+# below residual(dt) at the same physical times, their ratio >= 3 at the end (tests/drum_dt.py, about 10 s).
+add_test(NAME liggghts-plugin.drum_dt
+  COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/drum_dt.py --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so)
+set_tests_properties(liggghts-plugin.drum_dt PROPERTIES LABELS liggghts-plugin ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 # A settle of 1000 spheres on a wall on 1 and 2 MPI ranks (model/liggghts/tests/settle_ranks.py).
 add_test(NAME liggghts-plugin.settle_1_and_2_ranks
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 10000
