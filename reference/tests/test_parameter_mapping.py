@@ -106,15 +106,15 @@ class CaseMappings(unittest.TestCase):
         self.assertEqual((m.tangential, m.plugin, m.history_size), ("demv/incremental_rescale", True, 3))
         self.assertIn(("energy_ledger", "on"), m.settings)
         self.assertNotIn("coulomb_check_total", [k for k, _ in m.settings])
-        self.assertEqual(liggghts_input.contact_history_values(m), 3 + 1 + 17)
+        self.assertEqual(liggghts_input.contact_history_values(m), 3 + 1 + 21)
         script = liggghts_input.script(case, m)
         self.assertIn("tangential demv/incremental_rescale tangential_damping on limitForce off energy_ledger on",
                       script)
-        self.assertIn("c_cpl[6] c_cpl[25]", script)  # id1 id2 periodic F_e(3), then the overlap after 21 values
+        self.assertIn("c_cpl[6] c_cpl[29]", script)  # id1 id2 periodic F_e(3), then the overlap after 25 values
         case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=none"])
         m = liggghts_mapping.liggghts_mapping(case)
-        self.assertEqual((m.tangential, m.history_size, liggghts_input.contact_history_values(m)), ("demv/none", 0, 18))
-        self.assertIn("pairs.dump c_cpl[1] c_cpl[2] c_cpl[3] c_cpl[22]", liggghts_input.script(case, m))
+        self.assertEqual((m.tangential, m.history_size, liggghts_input.contact_history_values(m)), ("demv/none", 0, 22))
+        self.assertIn("pairs.dump c_cpl[1] c_cpl[2] c_cpl[3] c_cpl[26]", liggghts_input.script(case, m))
 
     def test_liggghts_stock_keyword_or_forced_plugin(self):
         case = resolve(paths.CASES / "oblique_binary_45.yaml", ["contact.tangential=liggghts_history"])
@@ -123,7 +123,7 @@ class CaseMappings(unittest.TestCase):
         self.assertNotIn("energy_ledger", [k for k, _ in m.settings])
         m = liggghts_mapping.liggghts_mapping(case, plugin=True)
         self.assertEqual((m.tangential, m.plugin, liggghts_input.contact_history_values(m)),
-                         ("demv/liggghts_history", True, 21))
+                         ("demv/liggghts_history", True, 25))
 
     def test_liggghts_refuses_a_law_the_plugin_does_not_offer(self):
         """lammps_mindlin's k_t = kappa 8 G* a with hooke too: LIGGGHTS hooke/stiffness has a constant k_t."""
