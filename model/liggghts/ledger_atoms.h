@@ -15,6 +15,9 @@
 //     lost_at_separation                 at the first step out of contact (§5.4)
 //     diss_rolling, pe_rolling           the rolling slot's (§9.2), with rolling_friction
 //                                        cdt|epsd2; pe_rolling a state term
+//     work_by_walls                      a wall contact's: the work the wall did on
+//                                        the atom, trapezoidal rule of F . U at the
+//                                        full steps (§7.8; 0 for a wall at rest)
 // Each vector is a `fix property/atom` with the ID demv_<term> (created when the
 // first contact model with `energy_ledger on` is defined), so it migrates with
 // its atom between ranks.
@@ -41,13 +44,14 @@ enum LedgerTerm {
   kLostAtSeparation,
   kDissRolling,
   kPeRolling,
+  kWorkByWalls,
   kLedgerTerms
 };
 
 inline constexpr std::array<const char*, kLedgerTerms> kLedgerFixIds = {
     "demv_pe_normal",       "demv_pe_tangential",   "demv_coupling",          "demv_diss_normal",
     "demv_diss_tangential", "demv_diss_friction",   "demv_lost_at_separation", "demv_diss_rolling",
-    "demv_pe_rolling"};
+    "demv_pe_rolling",      "demv_work_by_walls"};
 
 /// The per-atom ledger vectors of one LIGGGHTS instance.
 class LedgerAtoms {
