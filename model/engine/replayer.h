@@ -244,7 +244,8 @@ class Replayer {
       const Particle* pj = wall ? nullptr : &ps[static_cast<std::size_t>(c.j)];
       const PairParameters& pp = wall ? s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)])
                                       : s_.parameters(pi.material, pj->material);
-      rolling_.add(s_, c.i, c.j, wall ? pi.radius : effective_radius(pi.radius, pj->radius),
+      const auto [it, added] = rolling_slot_.try_emplace({c.i, c.j}, rolling_slot_.size());  // never reused
+      rolling_.add(s_, it->second, c.i, c.j, wall ? pi.radius : effective_radius(pi.radius, pj->radius),
                    wall ? pi.mass : effective_mass(pi.mass, pj->mass), pp, update);
     }
     rolling_.end_pass(update);
@@ -393,6 +394,7 @@ class Replayer {
   ReferenceCode code_;
   ContactBook<T::history_size, F> book_;
   RollingStage rolling_;
+  std::map<std::pair<std::size_t, long>, std::size_t> rolling_slot_;  // the rolling stage's slot of a contact
   ArmConvention arms_;
   ReplayChecks checks_;
   std::vector<Contact> contacts_;

@@ -1,7 +1,6 @@
 // rolling_stage.cpp — the rolling slot's evaluation and booking (rolling_stage.h).
 #include "rolling_stage.h"
 
-#include <algorithm>
 
 #include "../kernel/contact_frame.h"
 #include "../kernel/normal_force.h"
@@ -9,8 +8,8 @@
 
 namespace demv {
 
-void RollingStage::add(Scene& s, std::size_t i, long j, double r_eff, double m_eff, const PairParameters& params,
-                       bool update_history) {
+void RollingStage::add(Scene& s, std::size_t slot, std::size_t i, long j, double r_eff, double m_eff,
+                       const PairParameters& params, bool update_history) {
   Particle& pi = s.particles[i];
   const bool wall = j < 0;
   Particle* pj = wall ? nullptr : &s.particles[static_cast<std::size_t>(j)];
@@ -39,8 +38,11 @@ void RollingStage::add(Scene& s, std::size_t i, long j, double r_eff, double m_e
   Spring* spring = nullptr;
   V3<double> m_prev{0.0, 0.0, 0.0};
   if (p_.has_history()) {
-    spring = &springs_[key(i, j)];
+    if (slot >= springs_.size()) springs_.resize(slot + 1);
+    spring = &springs_[slot];
+    if (spring->seen != pass_ - 1) *spring = Spring{};  // not held in the last pass: a new contact
     m_prev = spring->torque;
+    held_.push_back(slot);
   }
   const V3<double> m_start = m_prev;
   const RollingOutput<double> out = rolling_torque(p_, m_prev, in);
@@ -68,21 +70,20 @@ void RollingStage::add(Scene& s, std::size_t i, long j, double r_eff, double m_e
 }
 
 void RollingStage::end_pass(bool update_history) {
-  if (!p_.has_history() || !update_history) return;
-  // a spring its contact no longer holds releases its energy (MODEL.md §9.2), in key order
-  std::vector<std::pair<std::uint64_t, Spring>> released;
-  for (auto it = springs_.begin(); it != springs_.end();) {
-    if (it->second.seen != pass_) {
-      released.emplace_back(it->first, it->second);
-      it = springs_.erase(it);
-    } else {
-      ++it;
+  if (!p_.has_history()) return;
+  if (update_history) {
+    // a spring its contact no longer holds releases its energy (MODEL.md §9.2), in the order the
+    // last pass held them (the host's contact order)
+    for (const std::size_t slot : held_before_) {
+      Spring& sp = springs_[slot];
+      if (sp.seen == pass_) continue;  // still held
+      if (sp.seen == pass_ - 1 && sp.kr > 0.0)
+        diss_ += squared_norm(sp.torque) / (2.0 * sp.kr) + 0.5 * dot(sp.torque, sp.wt * dt_);
+      sp.seen = -1;  // released: booked once
     }
   }
-  std::sort(released.begin(), released.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [k, sp] : released) {
-    if (sp.kr > 0.0) diss_ += squared_norm(sp.torque) / (2.0 * sp.kr) + 0.5 * dot(sp.torque, sp.wt * dt_);
-  }
+  held_before_.swap(held_);
+  held_.clear();
 }
 
 void RollingStage::book_power(const Scene& s, bool setup) {

@@ -10,8 +10,10 @@
 // evaluates the contact's frame and normal slot itself (the same functions as the
 // lanes, so the same F_e and F_n).
 //
-// History: epsd2's spring torque by contact (i, j), from first touch (0) until a pass
-// that does not evaluate the contact (LIGGGHTS' surfacesClose zeroes it).
+// History: epsd2's spring torque by the host's slot of the contact (the stepper's record
+// slot; the replay's own), from first touch (0) until a pass that does not evaluate the
+// contact (LIGGGHTS' surfacesClose zeroes it): a slot's spring continues only when the slot
+// was evaluated in the previous pass, so a slot its host reuses for a new contact starts empty.
 // Ledger (MODEL.md §9.2):
 //   pe_rolling    = sum |M|^2 / (2 k_r) over the rolling springs (epsd2; 0 for cdt)
 //   coupling     += -|M_prev|^2/2 (1/k_r - 1/k_r,prev)  (epsd2: k_r changing with M held, as §5.1's)
@@ -23,7 +25,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "../kernel/rolling_resistance.h"
@@ -46,10 +47,10 @@ class RollingStage {
     coupling_ = 0.0;
   }
 
-  /// Contact (i, j) (j < 0: wall -1 - j) of this pass, with its R*, m* and parameters: its torque
-  /// added to the particles' sums (-M on i, +M on j).
-  void add(Scene& s, std::size_t i, long j, double r_eff, double m_eff, const PairParameters& params,
-           bool update_history);
+  /// Contact (i, j) (j < 0: wall -1 - j) of this pass, held in the host's `slot`, with its R*, m* and
+  /// parameters: its torque added to the particles' sums (-M on i, +M on j).
+  void add(Scene& s, std::size_t slot, std::size_t i, long j, double r_eff, double m_eff,
+           const PairParameters& params, bool update_history);
 
   /// The pass's contacts are all added: the springs of contacts it did not evaluate are released.
   void end_pass(bool update_history);
@@ -75,14 +76,13 @@ class RollingStage {
     long j;
     V3<double> torque;
   };
-  static std::uint64_t key(std::size_t i, long j) {
-    return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(static_cast<std::int32_t>(j));
-  }
 
   RollingParameters p_;
   double dt_ = 0.0;
   long pass_ = 0;
-  std::unordered_map<std::uint64_t, Spring> springs_;  // epsd2
+  std::vector<Spring> springs_;                        // epsd2, by slot
+  std::vector<std::size_t> held_;                      // the slots evaluated in this pass (epsd2)
+  std::vector<std::size_t> held_before_;               // and in the pass before
   std::vector<Evaluated> evaluated_;                  // this pass's torques (cdt's power)
   double pe_ = 0.0;
   double coupling_ = 0.0;  // this pass's

@@ -337,7 +337,7 @@ class Stepper {
     for (std::size_t k = 0; k < candidates_.size(); ++k) {
       if (!touched(k)) continue;
       const Candidate& c = candidates_[k];
-      rolling_.add(s_, c.i, c.j, c.r_eff, c.m_eff, *c.params, update_history);
+      rolling_.add(s_, static_cast<std::size_t>(c.slot), c.i, c.j, c.r_eff, c.m_eff, *c.params, update_history);
     }
     rolling_.end_pass(update_history);
   }
