@@ -110,6 +110,13 @@ set_tests_properties(liggghts-plugin.ledger.belt_sphere_hooke PROPERTIES LABELS 
 add_test(NAME liggghts-plugin.drum_dt
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/drum_dt.py --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so)
 set_tests_properties(liggghts-plugin.drum_dt PROPERTIES LABELS liggghts-plugin ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# the same with rolling resistance (drum.in -var rolling): the plugin's rolling terms in the balance
+foreach(rolling cdt epsd2)
+  add_test(NAME liggghts-plugin.drum_dt.${rolling}
+    COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/drum_dt.py --plugin ${CMAKE_BINARY_DIR}/lib/libdemv_liggghts.so
+            --rolling ${rolling})
+  set_tests_properties(liggghts-plugin.drum_dt.${rolling} PROPERTIES LABELS liggghts-plugin ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endforeach()
 # A settle of 1000 spheres on a wall on 1 and 2 MPI ranks (model/liggghts/tests/settle_ranks.py).
 add_test(NAME liggghts-plugin.settle_1_and_2_ranks
   COMMAND ${DEMV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/settle_ranks.py --layers 10 --steps 10000

@@ -1,8 +1,10 @@
 """The drum's energy balance converges with the time step: examples/drum.in
 with 3 lattice layers (684 spheres) for --time (default 0.1 s) at dt and dt/2
 (default 5e-6 s and 2.5e-6 s), on one rank, the residual total - total(0)
-(total = ke + ke_rot + pe_grav + the seven ledger terms - work_by_walls) read
-at the same physical times (the 10 thermo lines of each run).
+(total = ke + ke_rot + pe_grav + the ledger's terms - work_by_walls) read
+at the same physical times (the 10 thermo lines of each run); --rolling cdt|epsd2
+runs it with rolling resistance (-var rolling, -var mur of drum.in), whose
+diss_rolling must then be > 0.
 
 Checks: the drum did work (work_by_walls > 0 at the end); at every thermo time
 where the run at dt has a residual above 1e-12 of its scale (E0 + work_by_walls),
@@ -28,7 +30,8 @@ def run(dt: float, args, tmp: Path):
     if args.plugin:
         env["LD_PRELOAD"] = args.plugin
     cmd = [args.binary, "-in", str(EXAMPLES / "drum.in"), "-var", "dir", str(EXAMPLES), "-var", "dt", repr(dt),
-           "-var", "time", repr(args.time), "-var", "layers", "3", "-log", str(log),
+           "-var", "time", repr(args.time), "-var", "layers", "3", "-var", "rolling", args.rolling,
+           "-var", "mur", repr(args.mur), "-log", str(log),
            "-screen", str(tmp / f"screen_{dt!r}.txt")]
     proc = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600)
     lines = log.read_text().splitlines() if log.exists() else []
@@ -42,7 +45,7 @@ def run(dt: float, args, tmp: Path):
         if not f or not f[0].isdigit():
             break
         r = dict(zip(names, (float(v) for v in f)))
-        rows.append({"time": r["Step"] * dt, "work": r["led[8]"], "residual": r["residual"],
+        rows.append({"time": r["Step"] * dt, "work": r["led[8]"], "rolling": r["led[9]"], "residual": r["residual"],
                      "scale": r["total"] - r["residual"] + r["led[8]"]})
     return rows
 
@@ -54,12 +57,15 @@ def main():
     ap.add_argument("--dt", type=float, default=5.0e-6)
     ap.add_argument("--time", type=float, default=0.1)
     ap.add_argument("--min-ratio", type=float, default=3.0)
+    ap.add_argument("--rolling", default="off", choices=["off", "cdt", "epsd2"])
+    ap.add_argument("--mur", type=float, default=0.05)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="demv_drum_") as tmp:
         coarse = run(args.dt, args, Path(tmp))
         fine = run(0.5 * args.dt, args, Path(tmp))
     failed = []
-    print(f"drum, 684 spheres, {args.time} s: residual / (E0 + work_by_walls) at dt = {args.dt} and dt/2")
+    print(f"drum, 684 spheres, {args.time} s, rolling_friction {args.rolling}: residual / (E0 + work_by_walls) "
+          f"at dt = {args.dt} and dt/2")
     print(f"  {'t [s]':>8} {'work_by_walls [J]':>18} {'dt':>12} {'dt/2':>12} {'ratio':>8}")
     if len(coarse) != len(fine):
         sys.exit(f"{len(coarse)} thermo lines at dt, {len(fine)} at dt/2")
@@ -75,6 +81,10 @@ def main():
     end_ratio = abs(coarse[-1]["residual"] / fine[-1]["residual"])
     if not coarse[-1]["work"] > 0.0:
         failed.append("work_by_walls not > 0")
+    if args.rolling != "off":
+        print(f"  diss_rolling at the end: {coarse[-1]['rolling']:.6e} J (dt), {fine[-1]['rolling']:.6e} J (dt/2)")
+        if not coarse[-1]["rolling"] > 0.0:
+            failed.append("diss_rolling not > 0")
     ok = end_ratio >= args.min_ratio
     print(f"  at the end |residual(dt)| / |residual(dt/2)| = {end_ratio:.3f} (>= {args.min_ratio}){'' if ok else '  FAIL'}")
     if not ok:
