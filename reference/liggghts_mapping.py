@@ -51,13 +51,11 @@ from harness.core.errors import HarnessError
 from harness.core.resolved_case import RIGID
 
 from .exact_inputs import num
-from .mapping import MappingNote, check_offered, refuse_domain, rolling_problem, tangential_damping_ratio
+from .mapping import (STOCK_TANGENTIAL, MappingNote, check_offered, refuse_domain, rolling_problem,
+                      tangential_damping_ratio)
 
 #: LIGGGHTS has no rigid plane: a rigid wall's atom type gets this factor times the largest E of the case (nu = 0)
 RIGID_WALL_YOUNGS_FACTOR = 1.0e20
-#: LIGGGHTS 3.8.0's own tangential models (the TANGENTIAL_MODEL(...) lines of its installed
-#: tangential_model_*.h): a registry keyword among them runs without the plugin
-STOCK_TANGENTIAL = ("history", "no_history", "tan_luding")
 #: the text of each normal damping's gamma_n, for the notes (the value itself is the kernel's, `demv law`)
 DAMPING_FORMULAS = {"liggghts": "-2 beta sqrt(m* k_n)", "velocity": "c", "mass_velocity": "c m*",
                     "tsuji": "alpha(c) sqrt(m* k_n)"}

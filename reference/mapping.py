@@ -94,15 +94,17 @@ def wall_shear(wall, code="lammps"):
 ROLLING_MAPPED = {"liggghts": ("cdt", "epsd2")}
 
 
-#: LIGGGHTS' own tangential keywords (the plugin's models with a keyword of their own take rolling)
-_STOCK_LIGGGHTS_TANGENTIAL = ("history", "no_history", "tan_luding")
+#: LIGGGHTS 3.8.0's own tangential models (the TANGENTIAL_MODEL(...) lines of its installed
+#: tangential_model_*.h): a registry keyword among them runs without the plugin; a model of the plugin
+#: with a keyword of its own (not among them) takes rolling friction
+STOCK_TANGENTIAL = ("history", "no_history", "tan_luding")
 
 
 def plugin_takes_rolling(model_name) -> bool:
     """The LIGGGHTS plugin registers rolling_friction cdt|epsd2 for a model with a keyword of its own
     (`proposed`; model/liggghts/register_model.h takes_rolling)."""
     kw = registry.model(model_name).keyword("liggghts")
-    return kw is not None and kw not in _STOCK_LIGGGHTS_TANGENTIAL
+    return kw is not None and kw not in STOCK_TANGENTIAL
 
 
 def rolling_problem(code, case, plugin=None):
