@@ -121,18 +121,17 @@ bool is_stock_tangential(std::string_view name) {
   return false;
 }
 
-void register_styles(int tangential_id, std::string_view keyword, const PairCreator pair_creators[3][4],
-                     const WallCreator wall_creators[3][4]) {
+void register_styles(int tangential_id, std::string_view keyword, const std::array<StyleCreators, 3>& creators) {
   plugin_names()[tangential_id] = std::string(keyword);
   std::vector<int> offered;  // the rolling models with creators
-  for (int r = 0; r < 3; ++r) {
-    if (!pair_creators[r][0]) continue;
+  for (std::size_t r = 0; r < creators.size(); ++r) {
+    if (!creators[r].pair[0]) continue;
     offered.push_back(kPluginRolling[r]);
-    for (int k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < 4; ++k) {
       const int hash = static_cast<int>(hash_of(kSupportedNormal[k], tangential_id, COHESION_OFF, kPluginRolling[r],
                                                 SURFACE_DEFAULT));
-      PairStyles::Factory::instance().addStyle("gran", hash, pair_creators[r][k]);
-      Walls::Factory::instance().addStyle("gran", hash, wall_creators[r][k]);
+      PairStyles::Factory::instance().addStyle("gran", hash, creators[r].pair[k]);
+      Walls::Factory::instance().addStyle("gran", hash, creators[r].wall[k]);
     }
   }
   offered_rolling()[tangential_id] = offered;

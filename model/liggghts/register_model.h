@@ -45,13 +45,17 @@ using WallCreator = LIGGGHTS::Walls::IGranularWall* (*)(LAMMPS_NS::LAMMPS*, LAMM
 /// The rolling models the plugin offers: off, cdt, epsd2 (LIGGGHTS' ids).
 inline constexpr int kPluginRolling[3] = {LIGGGHTS::ContactModels::ROLLING_OFF, LIGGGHTS::ContactModels::ROLLING_CDT,
                                           LIGGGHTS::ContactModels::ROLLING_EPSD2};
-inline constexpr demv::RollingModel kPluginRollingModel[3] = {demv::RollingModel::none, demv::RollingModel::cdt,
-                                                              demv::RollingModel::epsd2};
 
-/// The contact styles with the model, by rolling model (kPluginRolling) and normal law; a null creator
-/// (a model without rolling) and every other combination are refused naming `keyword` (register.cpp).
-void register_styles(int tangential_id, std::string_view keyword, const PairCreator pair_creators[3][4],
-                     const WallCreator wall_creators[3][4]);
+/// The pair and wall creators of one rolling model, by normal law (hooke, hooke/stiffness, hertz,
+/// hertz/stiffness); null for a model that does not take that rolling model.
+struct StyleCreators {
+  std::array<PairCreator, 4> pair{};
+  std::array<WallCreator, 4> wall{};
+};
+
+/// The contact styles with the model, by rolling model (kPluginRolling); a null creator and every
+/// other combination are refused naming `keyword` (register.cpp).
+void register_styles(int tangential_id, std::string_view keyword, const std::array<StyleCreators, 3>& creators);
 /// The names of the tangential models LIGGGHTS itself has (register.cpp), which a model's keyword does not take.
 bool is_stock_tangential(std::string_view name);
 
@@ -92,25 +96,17 @@ constexpr bool takes_rolling() {
   return false;
 }
 
-/// The creators of model Id with rolling model Rolling, by normal law; null when T does not take it.
+/// The creators of model Id with rolling model Rolling; none when T does not take it.
 template <class T, int Id, int Rolling>
-constexpr std::array<PairCreator, 4> pair_creators() {
+constexpr StyleCreators style_creators() {
   using namespace LIGGGHTS::ContactModels;
   if constexpr (Rolling != ROLLING_OFF && !takes_rolling<T>()) {
-    return {nullptr, nullptr, nullptr, nullptr};
+    return {};
   } else {
-    return {&create_pair<HOOKE, Id, Rolling>, &create_pair<HOOKE_STIFFNESS, Id, Rolling>,
-            &create_pair<HERTZ, Id, Rolling>, &create_pair<HERTZ_STIFFNESS, Id, Rolling>};
-  }
-}
-template <class T, int Id, int Rolling>
-constexpr std::array<WallCreator, 4> wall_creators() {
-  using namespace LIGGGHTS::ContactModels;
-  if constexpr (Rolling != ROLLING_OFF && !takes_rolling<T>()) {
-    return {nullptr, nullptr, nullptr, nullptr};
-  } else {
-    return {&create_wall<HOOKE, Id, Rolling>, &create_wall<HOOKE_STIFFNESS, Id, Rolling>,
-            &create_wall<HERTZ, Id, Rolling>, &create_wall<HERTZ_STIFFNESS, Id, Rolling>};
+    return {{&create_pair<HOOKE, Id, Rolling>, &create_pair<HOOKE_STIFFNESS, Id, Rolling>,
+             &create_pair<HERTZ, Id, Rolling>, &create_pair<HERTZ_STIFFNESS, Id, Rolling>},
+            {&create_wall<HOOKE, Id, Rolling>, &create_wall<HOOKE_STIFFNESS, Id, Rolling>,
+             &create_wall<HERTZ, Id, Rolling>, &create_wall<HERTZ_STIFFNESS, Id, Rolling>}};
   }
 }
 
@@ -127,17 +123,10 @@ struct RegisterModel {
       keyword = std::string(o.keyword);  // the model's own keyword (`proposed`) names it in the refusals
       factory.addTangentialModel(keyword, Id);
     }
-    static constexpr std::array<std::array<PairCreator, 4>, 3> pairs = {
-        pair_creators<T, Id, ROLLING_OFF>(), pair_creators<T, Id, ROLLING_CDT>(), pair_creators<T, Id, ROLLING_EPSD2>()};
-    static constexpr std::array<std::array<WallCreator, 4>, 3> walls = {
-        wall_creators<T, Id, ROLLING_OFF>(), wall_creators<T, Id, ROLLING_CDT>(), wall_creators<T, Id, ROLLING_EPSD2>()};
-    const PairCreator pair_table[3][4] = {{pairs[0][0], pairs[0][1], pairs[0][2], pairs[0][3]},
-                                          {pairs[1][0], pairs[1][1], pairs[1][2], pairs[1][3]},
-                                          {pairs[2][0], pairs[2][1], pairs[2][2], pairs[2][3]}};
-    const WallCreator wall_table[3][4] = {{walls[0][0], walls[0][1], walls[0][2], walls[0][3]},
-                                          {walls[1][0], walls[1][1], walls[1][2], walls[1][3]},
-                                          {walls[2][0], walls[2][1], walls[2][2], walls[2][3]}};
-    register_styles(Id, keyword, pair_table, wall_table);
+    // by kPluginRolling: off, cdt, epsd2
+    static constexpr std::array<StyleCreators, 3> creators = {
+        style_creators<T, Id, ROLLING_OFF>(), style_creators<T, Id, ROLLING_CDT>(), style_creators<T, Id, ROLLING_EPSD2>()};
+    register_styles(Id, keyword, creators);
   }
 };
 
