@@ -47,6 +47,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from thermo_log import thermo_rows
+
 R = 1.0e-3
 DENSITY = 2500.0
 MASS = DENSITY * 4.0 / 3.0 * math.pi * R**3
@@ -143,14 +145,7 @@ def run(wall: str, drop: bool, binary: str, plugin: str, tmp: Path):
     log = (d / "log.txt").read_text().splitlines()
     if proc.returncode != 0:
         sys.exit(f"{wall}: liggghts failed ({proc.returncode}):\n" + "\n".join(log[-20:]) + proc.stdout[-2000:])
-    head = next(k for k, line in enumerate(log) if line.split()[:2] == ["Step", "Atoms"])
-    names = log[head].split()  # LIGGGHTS names c_NAME and v_NAME columns NAME
-    rows = []
-    for line in log[head + 1:]:
-        f = line.split()
-        if not f or not f[0].isdigit():
-            break
-        rows.append(dict(zip(names, (float(v) for v in f))))
+    rows = thermo_rows(log)
     return [{"step": r["Step"], "ke": r["ke"], "rke": r["rke"], "pegrav": r["pegrav"], "vx": r["vx"], "wy": r["wy"],
              **{t: r[f"led[{k + 1}]"] for k, t in enumerate(TERMS)}} for r in rows]
 

@@ -20,6 +20,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from thermo_log import thermo_rows
+
 REPO = Path(__file__).resolve().parents[3]
 EXAMPLES = REPO / "model" / "liggghts" / "examples"
 
@@ -37,14 +39,8 @@ def run(dt: float, args, tmp: Path):
     lines = log.read_text().splitlines() if log.exists() else []
     if proc.returncode != 0:
         sys.exit(f"dt {dt}: liggghts failed ({proc.returncode}):\n" + "\n".join(lines[-20:]) + proc.stdout[-2000:])
-    head = max(k for k, line in enumerate(lines) if line.split()[:2] == ["Step", "Atoms"])
-    names = lines[head].split()
     rows = []
-    for line in lines[head + 1:]:
-        f = line.split()
-        if not f or not f[0].isdigit():
-            break
-        r = dict(zip(names, (float(v) for v in f)))
+    for r in thermo_rows(lines, block="last"):  # the run after `run 0`
         rows.append({"time": r["Step"] * dt, "work": r["led[8]"], "rolling": r["led[9]"], "residual": r["residual"],
                      "scale": r["total"] - r["residual"] + r["led[8]"]})
     return rows

@@ -25,6 +25,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from thermo_log import thermo_table
+
 REPO = Path(__file__).resolve().parents[3]
 TERMS = ["pe_normal", "pe_tangential", "coupling", "diss_normal", "diss_tangential", "diss_friction",
          "lost_at_separation", "diss_rolling", "pe_rolling", "work_by_walls"]
@@ -66,13 +68,7 @@ def main():
             sys.exit(f"no kept LIGGGHTS run named in:\n{proc.stdout[-2000:]}")
         work = Path(m.group(1).rstrip(")"))
         log = (work / "log.txt").read_text().splitlines()
-        head = next(k for k, line in enumerate(log) if line.split()[:2] == ["Step", "Atoms"])
-        rows = []
-        for line in log[head + 1:]:
-            f = line.split()
-            if not f or not f[0].isdigit():
-                break
-            rows.append([float(v) for v in f])
+        rows = thermo_table(log)[1]  # by position: step atoms ke demvledger[1..]
         energy = pd.read_csv(out / "energy.csv", float_precision="round_trip").set_index("step")
         e0 = abs(float(energy["total"].iloc[0])) or 1.0
         worst = {t: (0.0, 0) for t in TERMS}
