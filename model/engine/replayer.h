@@ -239,14 +239,9 @@ class Replayer {
     for (std::size_t p = 0; p < ps.size(); ++p) code_torque[p] = ps[p].t;
     rolling_.begin_pass();
     for (const Contact& c : contacts_) {
-      const Particle& pi = ps[c.i];
-      const bool wall = c.j < 0;
-      const Particle* pj = wall ? nullptr : &ps[static_cast<std::size_t>(c.j)];
-      const PairParameters& pp = wall ? s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)])
-                                      : s_.parameters(pi.material, pj->material);
+      const ContactPair pair = pair_of(c);
       const auto [it, added] = rolling_slot_.try_emplace({c.i, c.j}, rolling_slot_.size());  // never reused
-      rolling_.add(s_, it->second, c.i, c.j, wall ? pi.radius : effective_radius(pi.radius, pj->radius),
-                   wall ? pi.mass : effective_mass(pi.mass, pj->mass), pp, update);
+      rolling_.add(s_, it->second, c.i, c.j, pair.r_eff, pair.m_eff, pair.params, update);
     }
     rolling_.end_pass(update);
     for (std::size_t p = 0; p < ps.size(); ++p) ps[p].t = code_torque[p] - (ps[p].t - code_torque[p]);
@@ -331,15 +326,28 @@ class Replayer {
     }
   }
 
+  /// A contact's pair: its parameters (the material pair's, or the wall's), R* and m*.
+  struct ContactPair {
+    const PairParameters& params;
+    double r_eff, m_eff;
+  };
+  ContactPair pair_of(const Contact& c) const {
+    const Particle& pi = s_.particles[c.i];
+    if (c.j < 0) return {s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)]), pi.radius, pi.mass};
+    const Particle& pj = s_.particles[static_cast<std::size_t>(c.j)];
+    return {s_.parameters(pi.material, pj.material), effective_radius(pi.radius, pj.radius),
+            effective_mass(pi.mass, pj.mass)};
+  }
+
   void evaluate(const Contact& c, bool update, double time) {
     const auto& ps = s_.particles;
     const Particle& pi = ps[c.i];
     const bool wall = c.j < 0;
     const Particle* pj = wall ? nullptr : &ps[static_cast<std::size_t>(c.j)];
-    const PairParameters& pp = wall ? s_.wall_parameters(pi.material, s_.walls[static_cast<std::size_t>(-c.j - 1)])
-                                    : s_.parameters(pi.material, pj->material);
-    const double r_eff = wall ? pi.radius : effective_radius(pi.radius, pj->radius);
-    const double m_eff = wall ? pi.mass : effective_mass(pi.mass, pj->mass);
+    const ContactPair pair = pair_of(c);
+    const PairParameters& pp = pair.params;
+    const double r_eff = pair.r_eff;
+    const double m_eff = pair.m_eff;
 
     auto& rec = book_.touch(c.i, c.j, c.frame.overlap, time, update);
     const Vec3 zero = Vec3::Zero();
