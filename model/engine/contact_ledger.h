@@ -67,6 +67,8 @@ class ContactLedger<false> {
     return {};
   }
   void begin_pass() {}
+  PassTerms pass_start(bool) const { return {}; }
+  void end_pass(const PassTerms&, bool, double) {}
   template <class Get>
   void add_pass(std::size_t, Get&&, bool, int, double) {}
   void set_rolling(double, double, double) {}
@@ -133,30 +135,30 @@ class ContactLedger<true> {
   /// A new force evaluation of every contact starts: the state terms start at zero.
   void begin_pass() { pass_ = {0.0, 0.0}; }
 
-  /// The pass's terms of its n evaluations, get(k) in candidate order; coupling and
-  /// friction join the running totals on the steps that advance the history, and the walls'
-  /// work the trapezoid dt/2 (P(t - dt) + P(t)) of their power (the set-up pass only sets P).
+  /// What a pass's terms are summed into (blocked_sum.h): zero for the state terms and the walls'
+  /// power, the running coupling and friction on the steps that advance the history.
+  PassTerms pass_start(bool update_history) const {
+    if (!update_history) return {};
+    return {0.0, 0.0, ledger_.coupling, ledger_.diss_friction, 0.0};
+  }
+  /// The pass's sums (from pass_start): coupling and friction join the running totals on the steps
+  /// that advance the history, and the walls' work the trapezoid dt/2 (P(t - dt) + P(t)) of their
+  /// power (the set-up pass only sets P).
+  void end_pass(const PassTerms& sums, bool update_history, double dt) {
+    pass_ = {sums[0], sums[1]};
+    if (update_history) {
+      ledger_.coupling = sums[2];
+      ledger_.diss_friction = sums[3];
+      ledger_.work_by_walls += 0.5 * dt * (wall_power_ + sums[4]);
+    }
+    wall_power_ = sums[4];
+  }
+  /// The pass's terms of its n evaluations, get(k) in candidate order.
   template <class Get>
   void add_pass(std::size_t n, Get&& get, bool update_history, int threads, double dt) {
-    if (!update_history) {
-      std::array<double, 3> state = {0.0, 0.0, 0.0};
-      blocked_sum(state, n,
-                  [&](std::size_t k) {
-                    const PassTerms t = get(k);
-                    return std::array<double, 3>{t[0], t[1], t[4]};
-                  },
-                  threads, partials3_);
-      pass_ = {state[0], state[1]};
-      wall_power_ = state[2];
-      return;
-    }
-    std::array<double, 5> sums = {0.0, 0.0, ledger_.coupling, ledger_.diss_friction, 0.0};
+    PassTerms sums = pass_start(update_history);
     blocked_sum(sums, n, get, threads, partials5_);
-    pass_ = {sums[0], sums[1]};
-    ledger_.coupling = sums[2];
-    ledger_.diss_friction = sums[3];
-    ledger_.work_by_walls += 0.5 * dt * (wall_power_ + sums[4]);
-    wall_power_ = sums[4];
+    end_pass(sums, update_history, dt);
   }
 
   /// The viscous trapezoids of the open contacts, get(k) in order of first touch (not at set-up).
@@ -203,7 +205,6 @@ class ContactLedger<true> {
   std::array<double, 2> pass_{};  // this pass's pe_normal, pe_tangential
   double wall_power_ = 0.0;       // the walls' power at the last pass
   std::vector<std::array<double, 5>> partials5_;
-  std::vector<std::array<double, 3>> partials3_;
   std::vector<std::array<double, 2>> partials2_;
 };
 

@@ -27,10 +27,9 @@
 //      in candidate order, as with one thread); a contact's evaluation writes
 //      its own record, its ledger terms and, when a particle is shared with
 //      another range, its own outcome slot; a new contact is evaluated on a
-//      fresh record (the state opening gives it) and noted; then the threads
-//      take turns in range order (`omp ordered`) to add their range's ledger
-//      terms and samples to the book, so those sums run in candidate order and
-//      each thread reads what it wrote, while the later ranges still evaluate;
+//      fresh record (the state opening gives it) and noted; its ledger terms
+//      are kept by candidate, and summed after in candidate order by blocks
+//      (blocked_sum.h: the blocks fixed by the candidates, not the threads);
 //   2. one serial pass in candidate order opens the records of the new
 //      contacts (episodes in a fixed order) and moves their evaluation in;
 //   3. each shared particle sums its contacts' outcomes in candidate order
@@ -41,7 +40,9 @@
 // thread, and the set-up evaluation (where every contact is new, so the fresh
 // records would hold them all a second time), make a single pass instead (evaluate_serially): each contact in
 // candidate order is opened if new, evaluated, booked and added to its two
-// particles at once, which are the same operations in the same order.
+// particles at once, which are the same operations in the same order; its
+// ledger terms go into their blocked sum as they come (SparseBlockedSum: the
+// same bits, without keeping them by candidate and passing over every candidate after).
 //
 // Constant per run or per neighbour build, computed once (the same expressions,
 // so the same bits as computing them at every use): each particle's half-step
@@ -85,6 +86,7 @@
 #include "../kernel/normal_force.h"
 #include "../kernel/tangential_stiffness.h"
 #include "../kernel/tangential_slot.h"
+#include "blocked_sum.h"
 #include "cell_order.h"
 #include "contact_book.h"
 #include "contact_lanes.h"
@@ -323,10 +325,12 @@ class Stepper {
     } else {
       evaluate_in_parallel(update_history, time, want_samples);
     }
-    // the ledger's terms, in candidate order (a candidate apart adds none)
+    // the ledger's terms, in candidate order (a candidate apart adds none); the one-thread pass
+    // summed its own as it went (evaluate_serially)
     if constexpr (kUseLedger)
-      book_.ledger().add_pass(candidates_.size(), [&](std::size_t k) { return touched(k) ? terms_[k] : PassTerms{}; },
-                              update_history, threads_, s_.dt);
+      if (threads_ > 1 && update_history)
+        book_.ledger().add_pass(candidates_.size(), [&](std::size_t k) { return touched(k) ? terms_[k] : PassTerms{}; },
+                                update_history, threads_, s_.dt);
     if (rolling_on_) add_rolling_torques(update_history);
   }
 
@@ -377,16 +381,21 @@ class Stepper {
     }
   }
 
-  /// What stage 3 does for the touching contact t of batch b, whoever's record it is: its ledger
-  /// terms and sample kept by candidate (thread-safe: candidate k's own entries).
+  /// The ledger's terms of the touching contact t of batch b, with a moving wall's power on the
+  /// particle, F . v_wall.
+  DEMV_INLINE PassTerms pass_terms(const Batch& b, std::size_t t) const {
+    PassTerms terms = b.terms(t);
+    const Candidate& c = candidates_[b.k[t]];
+    if (moving_walls_ && c.j < 0)
+      terms[4] = Vec3(b.fx[t], b.fy[t], b.fz[t]).dot(s_.walls[static_cast<std::size_t>(-c.j - 1)].velocity);
+    return terms;
+  }
+
+  /// What stage 3 does for the touching contact t of batch b, whoever's record it is: its mark
+  /// and sample kept by candidate (thread-safe: candidate k's own entries).
   DEMV_INLINE void keep(const Batch& b, std::size_t t, bool want_samples) {
     const std::size_t k = b.k[t];
     touched_pass_[k] = pass_;
-    if constexpr (kUseLedger) {
-      terms_[k] = b.terms(t);
-      if (moving_walls_ && candidates_[k].j < 0)  // the wall's power on the particle, F . v_wall
-        terms_[k][4] = Vec3(b.fx[t], b.fy[t], b.fz[t]).dot(s_.walls[static_cast<std::size_t>(-candidates_[k].j - 1)].velocity);
-    }
     if (want_samples) {
       const Candidate& c = candidates_[k];
       ContactSample& cs = samples_[k];
@@ -452,6 +461,7 @@ class Stepper {
   void evaluate_serially(bool update_history, double time, bool want_samples) {
     auto& ps = s_.particles;
     long pairs = 0, walls = 0;
+    if constexpr (kUseLedger) pass_sum_.begin(book_.ledger().pass_start(update_history));
     Batch& b = batches_[0];
     // particle i's sums while the candidates of one i follow each other (they are sorted by i): in
     // registers, written back when i changes; no other candidate of the run reads them (j != i)
@@ -489,8 +499,11 @@ class Stepper {
           add_to_j(pj.f, pj.t, o);
         }
       }
+      if constexpr (kUseLedger)  // the batch's ledger terms, in candidate order
+        pass_sum_.add_run(b.n, b.k.data(), [&](std::size_t t) { return pass_terms(b, t); });
     });
     flush();
+    if constexpr (kUseLedger) book_.ledger().end_pass(pass_sum_.finish(candidates_.size()), update_history, s_.dt);
     pair_contacts_ = pairs;
     wall_contacts_ = walls;
     book_.end_broken(time, static_cast<std::size_t>(pairs + walls));  // one record per touching candidate
@@ -531,6 +544,7 @@ class Stepper {
           const Candidate& c = candidates_[b.k[t]];
           ++(c.j < 0 ? walls : pairs);
           keep(b, t, want_samples);
+          if constexpr (kUseLedger) terms_[b.k[t]] = pass_terms(b, t);
           const Outcome o = outcome_of(b, t);
           const bool own_i = owner_[c.i] == r;
           const bool own_j = c.j < 0 || owner_[static_cast<std::size_t>(c.j)] == r;
@@ -615,8 +629,8 @@ class Stepper {
       if (c.slot != Book::kNoRecord) book_.at(c.slot).owner = &c.slot;
     const std::size_t nc = candidates_.size();
     touched_pass_.assign(nc, -1);
-    if constexpr (kUseLedger) terms_.resize(nc);
     if (threads_ == 1) return;  // evaluate_serially needs no more
+    if constexpr (kUseLedger) terms_.resize(nc);
     fresh_.resize(static_cast<std::size_t>(threads_));
     plan_ranges();
     index_shared();
@@ -718,7 +732,10 @@ class Stepper {
   std::vector<Batch> batches_;          // by thread: the touching contacts of its batch
   long pass_ = 0;                       // force passes so far
   std::vector<long> touched_pass_;      // by candidate: the last pass in which it touched
-  std::vector<PassTerms> terms_;        // by candidate, this pass: its ledger terms (ledger only)
+  std::vector<PassTerms> terms_;        // by candidate, this pass: its ledger terms (ledger, threads)
+  struct NoSum {};
+  // the one-thread pass's ledger terms, summed as they come (nothing without the ledger)
+  [[no_unique_address]] std::conditional_t<kUseLedger, SparseBlockedSum<5>, NoSum> pass_sum_;
   std::size_t pair_candidates_ = 0;     // candidates_[0, pair_candidates_) are pairs, the rest walls
   bool moving_walls_ = false;           // a wall moves: its point each step, its power, its passing check
   RollingStage rolling_;                // the rolling slot (a scene with a rolling model: rolling_on_)

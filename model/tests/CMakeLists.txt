@@ -20,6 +20,7 @@ set(DEMV_UNIT_TESTS
   test_determinism
   test_lanes
   test_rolling
+  test_blocked_sum
 )
 
 foreach(t ${DEMV_UNIT_TESTS})

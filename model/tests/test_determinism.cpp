@@ -5,6 +5,7 @@
 // across thread counts, the thread count it records.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -70,5 +71,29 @@ TEST_P(Determinism, TwoRunsGiveTheSameBytes) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, Determinism,
                          ::testing::Values("three_particle.yaml", "oblique_wall_mixed.yaml", "spin_3d_binary.yaml"));
+
+// The bench's 1k bed holds more contacts than one block of the ledger's sums (blocked_sum.h, kSumBlock =
+// 1024): the one-thread pass sums its terms as they come (SparseBlockedSum), the threaded pass keeps them
+// by candidate and sums them after (blocked_sum); both give the same energy.csv at every 10th step.
+TEST(Determinism, LedgerSumsBeyondOneBlockGiveTheSameBitsOnOneAndTwoThreads) {
+  const fs::path dir = fs::temp_directory_path() / ("demv_determinism_bed_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::string energy[2];
+  for (const int threads : {1, 2}) {
+    const fs::path out = dir / std::to_string(threads);
+    const std::string cmd = std::string(DEMV_BIN) + " run " + DEMV_SOURCE_DIR + "/cases/bench/settled_bed_1k.yaml" +
+                            " --set time.steps=100 --set output.every=10 --set output.energy=true --threads " +
+                            std::to_string(threads) + " --out " + out.string() + " > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    energy[threads - 1] = slurp(out / "energy.csv");
+    std::smatch m;
+    const std::string summary = slurp(out / "summary.json");
+    ASSERT_TRUE(std::regex_search(summary, m, std::regex(R"re("pair_contacts_final": *([0-9]+))re")));
+    EXPECT_GT(std::stol(m[1].str()), 1024) << "the bed no longer holds more than one block of contacts";
+  }
+  EXPECT_EQ(std::count(energy[0].begin(), energy[0].end(), '\n'), 12);  // header, steps 0, 10, ..., 100
+  EXPECT_TRUE(energy[0] == energy[1]) << "energy.csv differs between 1 and 2 threads";
+  fs::remove_all(dir);
+}
 
 }  // namespace
