@@ -381,21 +381,31 @@ class ContactBook {
                    of([&](const Record& r) { return get(r).z; }));
     };
     const auto& ps = s_.particles;
-    // a wall's lanes read particle i as j, and take zero for its velocities (as the scalar step does)
-    const Mask<L> wall = L([&](auto k) { return rec[k]->j < 0 ? 1.0 : 0.0; }) > 0.5;
-    const auto pj = [&](const Record& r) -> const Particle& { return ps[r.j < 0 ? r.i : static_cast<std::size_t>(r.j)]; };
+    // each lane's j velocities, chosen once (no branch in the gathers): a wall's velocity is its
+    // surface's (zero at rest: vi - 0 is vi, bit for bit); its rotation, particle i's, is masked to
+    // zero (as the scalar step takes it)
+    std::array<const Vec3*, kLaneWidth> vj_of{}, wj_of{};
+    for (std::size_t k = 0; k < kLaneWidth; ++k) {
+      const Record& r = *rec[k];
+      const bool on_wall = r.j < 0;
+      const Particle& pj = ps[on_wall ? r.i : static_cast<std::size_t>(r.j)];
+      vj_of[k] = on_wall ? &s_.walls[static_cast<std::size_t>(-r.j - 1)].velocity : &pj.v;
+      wj_of[k] = &pj.w;
+    }
+    const auto at3 = [&](const std::array<const Vec3*, kLaneWidth>& p) {
+      return V3<L>(L([&](auto k) { return (*p[k])[0]; }), L([&](auto k) { return (*p[k])[1]; }),
+                   L([&](auto k) { return (*p[k])[2]; }));
+    };
     const V3<L> vi = of3([&](const Record& r) { return v3(ps[r.i].v); });
-    // a wall's velocity is its surface's (zero at rest: vi - 0 is vi, bit for bit)
-    const V3<L> vj = of3([&](const Record& r) { return r.j < 0 ? v3(s_.walls[static_cast<std::size_t>(-r.j - 1)].velocity)
-                                                                : v3(pj(r).v); });
-    const V3<L> vr = vi - vj;
+    const V3<L> vr = vi - at3(vj_of);
     const V3<L> n3 = of3([](const Record& r) { return r.ls.n; });
     V3<L> wr{};
     if constexpr (kUseRotation) {
+      const Mask<L> wall = L([&](auto k) { return rec[k]->j < 0 ? 1.0 : 0.0; }) > 0.5;
       const L arm_i = of([](const Record& r) { return r.ls.arm_i; });
       const L arm_j = of([](const Record& r) { return r.ls.arm_j; });
       wr = arm_i * of3([&](const Record& r) { return v3(ps[r.i].w); }) +
-           select(wall, zero3<L>(), V3<L>(arm_j * of3([&](const Record& r) { return v3(pj(r).w); })));
+           select(wall, zero3<L>(), V3<L>(arm_j * at3(wj_of)));
     }
     const V3<L> vt = (vr - dot(vr, n3) * n3) - cross(wr, n3);
     const auto [p_normal, p_tangential] = viscous_powers(of([](const Record& r) { return r.ls.f_normal; }), n3,
