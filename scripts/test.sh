@@ -12,7 +12,11 @@ GATING_LABELS="unit reference verification report benchmark-published liggghts-p
 (cd build && ctest --output-on-failure -j"$(nproc)" -L "^(${GATING_LABELS// /|})\$")
 if [ "${DEMV_SANITIZE:-1}" != 0 ]; then
   t0=$(date +%s)
-  # the unit label keeps CI within 30 minutes; `bash scripts/sanitize.sh address` alone adds verification
-  SANITIZE_LABELS="${SANITIZE_LABELS:-^unit\$}" bash scripts/sanitize.sh address
+  # the unit label keeps CI within 30 minutes; `bash scripts/sanitize.sh address` alone adds verification.
+  # The threaded stepper's bit test runs for one model under the sanitizers (it is one template for every
+  # model; the gating run above checks all three): the other two took 146 s of its 285 s of tests (2 cores: 2 x 285 s)
+  SANITIZE_LABELS="${SANITIZE_LABELS:-^unit\$}" \
+    SANITIZE_EXCLUDE="${SANITIZE_EXCLUDE-ThreadsGiveTheSameBits.AtEveryStep/.(liggghts_history|lammps_mindlin_rescale_force).}" \
+    bash scripts/sanitize.sh address
   echo "test: the ASan/UBSan build and its tests took $(( $(date +%s) - t0 )) s"
 fi
