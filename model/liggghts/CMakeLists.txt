@@ -49,8 +49,10 @@ add_library(demv_liggghts SHARED register.cpp ${DEMV_LIGGGHTS_UNITS})
 target_include_directories(demv_liggghts PRIVATE ${DEMV_LIGGGHTS_STYLE_DIR} ${LIGGGHTS_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(demv_liggghts PUBLIC ${LIGGGHTS_LIBRARY} MPI::MPI_CXX PRIVATE Eigen3::Eigen)
-# LIGGGHTS' headers are not written for these warnings; the adapter's own code is checked by its tests
-target_compile_options(demv_liggghts PRIVATE -w)
+# LIGGGHTS' headers are not written for these warnings; the adapter's own code is checked by its tests.
+# -fno-math-errno: std::sqrt without the errno check after it, and without the call at all when its
+# result is unused (a = sqrt(R* delta) for a model that does not read it); the same bits.
+target_compile_options(demv_liggghts PRIVATE -w -fno-math-errno)
 set_target_properties(demv_liggghts PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_executable(liggghts-demv driver.cpp)

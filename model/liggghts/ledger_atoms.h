@@ -26,6 +26,8 @@
 #include <array>
 #include <string>
 
+#include "model/kernel/inline.h"
+
 #include "atom.h"
 #include "fix_property_atom.h"
 #include "force.h"
@@ -71,21 +73,18 @@ class LedgerAtoms {
   }
 
   /// Zeroes the state terms once per force evaluation pass (the first caller of a step does it).
-  void begin_step() {
+  /// It and add() are inlined into the adapter's bookings (each contact calls them several times).
+  DEMV_INLINE void begin_step() {
     const long step = static_cast<long>(lmp_->update->ntimestep);
     const int setup = lmp_->update->setupflag;
     if (step == last_step_ && setup == last_setup_) return;
     last_step_ = step;
     last_setup_ = setup;
-    const int nlocal = lmp_->atom->nlocal;
-    for (int t : {kPeNormal, kPeTangential, kPeRolling}) {
-      double* v = fix_[t]->vector_atom;
-      for (int i = 0; i < nlocal; ++i) v[i] = 0.0;
-    }
+    zero_state_terms();
   }
 
   /// Books `value` of contact (i, j): half each, or all to i for a wall (j < 0).
-  void add(int term, int i, int j, bool wall, double value) {
+  DEMV_INLINE void add(int term, int i, int j, bool wall, double value) {
     double* v = fix_[term]->vector_atom;
     if (wall) {
       v[i] += value;
@@ -101,6 +100,14 @@ class LedgerAtoms {
   }
 
  private:
+  [[gnu::noinline]] void zero_state_terms() {
+    const int nlocal = lmp_->atom->nlocal;
+    for (int t : {kPeNormal, kPeTangential, kPeRolling}) {
+      double* v = fix_[t]->vector_atom;
+      for (int i = 0; i < nlocal; ++i) v[i] = 0.0;
+    }
+  }
+
   LAMMPS_NS::LAMMPS* lmp_ = nullptr;
   std::array<LAMMPS_NS::FixPropertyAtom*, kLedgerTerms> fix_{};
   long last_step_ = -1;

@@ -359,8 +359,8 @@ class DemvTangential : public TangentialModelBase {
       add_to(j_forces.delta_torque, tor, -arm_j);
     }
     if constexpr (Ledger) {
-      book(sidata, out, vt, update_history, scale);
-      if (rolling_offset_ >= 0) book_rolling(sidata, update_history, scale);
+      book(sidata, out, vt, r_eff, in.a, update_history, scale);
+      if (rolling_offset_ >= 0) book_rolling(sidata, r_eff, update_history, scale);
     }
   }
 
@@ -371,8 +371,9 @@ class DemvTangential : public TangentialModelBase {
   }
 
   /// The rolling slot's ledger terms of one evaluation (MODEL.md §9.2): LIGGGHTS' rolling torque
-  /// recomputed by the kernel's law on the same inputs (rolling_model_cdt.h, rolling_model_epsd2.h).
-  void book_rolling(const SurfacesIntersectData& sidata, bool update_history, double scale) {
+  /// recomputed by the kernel's law on the same inputs (rolling_model_cdt.h, rolling_model_epsd2.h);
+  /// r_eff is the evaluation's R*.
+  void book_rolling(const SurfacesIntersectData& sidata, double r_eff, bool update_history, double scale) {
     using namespace demv::liggghts;
     double* const r = &sidata.contact_history[rolling_offset_];
     const int i = sidata.i;
@@ -381,7 +382,7 @@ class DemvTangential : public TangentialModelBase {
     demv::RollingInput<double> in;
     in.n = V(sidata.en[0], sidata.en[1], sidata.en[2]);
     in.wr = wall ? V(sidata.wr1, sidata.wr2, sidata.wr3) : rolling_rotation_now(i, j, false);
-    in.r_eff = wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
+    in.r_eff = r_eff;
     in.f_elastic = sidata.kn * sidata.deltan;
     in.f_normal = sidata.Fn;
     in.kt = sidata.kt;
@@ -427,8 +428,9 @@ class DemvTangential : public TangentialModelBase {
     put(r + kMPrev, out.torque);
   }
 
-  void book(const SurfacesIntersectData& sidata, const demv::TangentialOutput<double>& out, const V& vt,
-            bool update_history, double scale) {
+  /// The ledger's terms of one evaluation; r_eff and a = sqrt(R* delta) are the evaluation's.
+  void book(const SurfacesIntersectData& sidata, const demv::TangentialOutput<double>& out, const V& vt, double r_eff,
+            double a, bool update_history, double scale) {
     using namespace demv::liggghts;
     double* const l = &sidata.contact_history[ledger_offset_];
     const int i = sidata.i;
@@ -438,8 +440,6 @@ class DemvTangential : public TangentialModelBase {
     const double delta = sidata.deltan;
     LedgerAtoms& atoms = ledger_atoms();
     atoms.begin_step();
-    const double r_eff = wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
-    const double a = std::sqrt(r_eff * delta);
     const double u_normal = normal_law_ == DemvNormalLaw::linear
                                 ? demv::HookeElastic{sidata.kn}.evaluate(delta, r_eff).potential
                                 : demv::HertzElastic{a > 0.0 ? 0.75 * sidata.kn / a : 0.0}.evaluate(delta, r_eff).potential;
