@@ -10,7 +10,9 @@
 //        slip inside step  |F_e| < F_lim:  lambda from slip_fraction.h,
 //                          F_e += lambda dF_e (|F_e| = F_lim, direction of the onset)
 //        slip from start   |F_e| >= F_lim: lambda = 0, F_e <- F_lim F_e / |F_e|
-//   (norms are compared as squares, |F|^2 <= F_lim^2 with F_lim >= 0: the same test without a square root)
+//   (norms are compared as squares, |F|^2 <= F_lim^2 with F_lim >= 0: the same test without a square root;
+//   the onset's lambda and the rescale to the limit are computed only when a lane needs them, as
+//   slip_fraction always was: in lanes of sticking contacts their square roots and divisions are saved)
 //      coulomb_check = total (the draft's pathological variant): the trial
 //        total force T = F_e + dF_e + F_v is checked; on slip the total sits at
 //        the limit, F_t = F_lim T / |T|, and the spring is reset to F_t - F_v.
@@ -86,8 +88,9 @@ struct ProposedTangential : MindlinStiffness {
     const Mask<L> onset = !stick && inside;
     const L lambda_onset = any(onset) ? slip_fraction(out.f_start, df, f_lim) : L(0.0);
     out.lambda = select(stick, L(1.0), select(inside, lambda_onset, L(0.0)));
-    out.f_elastic = select(stick, trial,
-                           select(inside, V3<L>(out.f_start + out.lambda * df), scale_to_magnitude(out.f_start, f_lim)));
+    const Mask<L> from_start = !stick && !inside;
+    const V3<L> at_limit = any(from_start) ? scale_to_magnitude(out.f_start, f_lim) : zero3<L>();
+    out.f_elastic = select(stick, trial, select(inside, V3<L>(out.f_start + out.lambda * df), at_limit));
     out.f_viscous = out.lambda * fv;
     out.force = out.f_elastic + out.f_viscous;
   }
@@ -105,7 +108,7 @@ struct ProposedTangential : MindlinStiffness {
     const Mask<L> onset = !stick && inside;
     const L lambda_onset = any(onset) ? slip_fraction(start_total, df, f_lim) : L(0.0);
     out.lambda = select(stick, L(1.0), select(inside, lambda_onset, L(0.0)));
-    const V3<L> at_limit = scale_to_magnitude(trial, f_lim);
+    const V3<L> at_limit = any(!stick) ? scale_to_magnitude(trial, f_lim) : zero3<L>();
     out.force = select(stick, trial, at_limit);
     out.f_elastic = select(stick, V3<L>(out.f_start + df), V3<L>(at_limit - fv));
   }
