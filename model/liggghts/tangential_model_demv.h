@@ -49,6 +49,7 @@
 #include <cmath>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "model/engine/model_registry.h"
 #include "model/kernel/contact_frame.h"
@@ -221,27 +222,32 @@ class DemvTangential : public TangentialModelBase {
   }
 
   /// Relative velocity at the contact with the atoms' current velocities and the
-  /// geometry of an earlier evaluation (ledger history l), with the model's arms;
-  /// a wall moves with the velocity U it had at that evaluation (0 at rest: v_i - 0
-  /// is v_i, bit for bit) and does not rotate (LIGGGHTS' v_t at a wall has no omega_j).
-  demv::ContactVelocity<double> velocity_now(int i, int j, bool wall, const demv::ContactFrame<double>& f,
-                                             const double* l) const {
+  /// geometry of the last evaluation (ledger history l: its normal and overlap), with
+  /// the model's arms; a wall moves with the velocity U it had at that evaluation (0
+  /// at rest: v_i - 0 is v_i, bit for bit) and does not rotate (LIGGGHTS' v_t at a
+  /// wall has no omega_j).
+  demv::ContactVelocity<double> velocity_now(int i, int j, bool wall, double ri, double rj, const double* l) const {
     double** v = atom->v;
     double** w = atom->omega;
     const V zero{};
+    const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], ri, rj, wall);
     const demv::ContactArms<double> arms = demv::contact_arms(f, T::arms);
     return demv::contact_velocity(f, arms, vec(v[i]), wall ? vec(l + kUWall) : vec(v[j]), vec(w[i]),
                                   wall ? zero : vec(w[j]));
   }
 
-  /// The pending viscous power of the last evaluation at its full step (the
-  /// mean of the half-step powers either side), booked by the trapezoidal rule.
-  void book_pending_viscous(int i, int j, bool wall, double ri, double rj, double* l, double scale) {
+  /// The viscous powers -F_d v_n and -F_v . v_t of the last evaluation's forces (ledger history l)
+  /// with the relative velocity cv.
+  static std::pair<double, double> viscous_powers(const demv::ContactVelocity<double>& cv, const double* l) {
+    return {-l[kFdn] * cv.vn, -demv::dot(vec(l + kFv), cv.vt)};
+  }
+
+  /// The pending viscous power of the last evaluation at its full step (the mean of the
+  /// half-step powers either side, cv the relative velocity now), booked by the trapezoidal rule.
+  void book_pending_viscous(int i, int j, bool wall, const demv::ContactVelocity<double>& cv, double* l,
+                            double scale) {
     if (l[kPending] == 0.0) return;
-    const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], ri, rj, wall);
-    const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f, l);
-    const double pb_n = -l[kFdn] * cv.vn;
-    const double pb_t = -demv::dot(vec(l + kFv), cv.vt);
+    const auto [pb_n, pb_t] = viscous_powers(cv, l);
     const double pf_n = 0.5 * (l[kPaN] + pb_n);
     const double pf_t = 0.5 * (l[kPaT] + pb_t);
     const double half_dt = 0.5 * update->dt;
@@ -265,9 +271,9 @@ class DemvTangential : public TangentialModelBase {
     if (l[kPending] == 0.0) return;
     const double scale = wall ? scdata.area_ratio : 1.0;
     const double rj = wall ? 0.0 : atom->radius[j];
-    const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], atom->radius[i], rj, wall);
-    const V du = update->dt * velocity_now(i, j, wall, f, l).vt;
-    book_pending_viscous(i, j, wall, atom->radius[i], rj, l, scale);
+    const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, atom->radius[i], rj, l);
+    const V du = update->dt * cv.vt;
+    book_pending_viscous(i, j, wall, cv, l, scale);
     // the last full-step power counts half a step more (contact_book.h end_broken)
     const double half_dt = 0.5 * update->dt;
     atoms.add(demv::liggghts::kDissNormal, i, j, wall, scale * half_dt * l[kPfN]);
@@ -451,13 +457,10 @@ class DemvTangential : public TangentialModelBase {
       const double f_prev2 = demv::squared_norm(vec(l + kFePrev));  // the spring carried from the last step
       atoms.add(kCoupling, i, j, wall, scale * demv::coupling_increment(f_prev2, l[kKtPrev], kt));
       atoms.add(kDissFriction, i, j, wall, scale * demv::friction_increment(out.f_start, out.f_elastic, vt, update->dt, kt));
-      book_pending_viscous(i, j, wall, sidata.radi, rj, l, scale);
+      if (l[kPending] != 0.0) book_pending_viscous(i, j, wall, velocity_now(i, j, wall, sidata.radi, rj, l), l, scale);
     } else if (l[kPending] != 0.0) {
       // set-up of a later run: the velocities are the full-step ones
-      const demv::ContactFrame<double> f = frame_of(vec(l + kN), l[kDeltaPrev], sidata.radi, rj, wall);
-      const demv::ContactVelocity<double> cv = velocity_now(i, j, wall, f, l);
-      const double pf_n = -l[kFdn] * cv.vn;
-      const double pf_t = -demv::dot(vec(l + kFv), cv.vt);
+      const auto [pf_n, pf_t] = viscous_powers(velocity_now(i, j, wall, sidata.radi, rj, l), l);
       atoms.add(kDissNormal, i, j, wall, scale * 0.5 * update->dt * (l[kPfN] + pf_n));
       atoms.add(kDissTangential, i, j, wall, scale * 0.5 * update->dt * (l[kPfT] + pf_t));
       l[kPfN] = pf_n;
