@@ -320,15 +320,17 @@ class Stepper {
     ++pass_;
     if (neighbors_.update(s_, moved)) attach_candidates();
     if (want_samples) samples_.resize(candidates_.size());
-    if (threads_ == 1 || !update_history) {  // the set-up: every contact new, none worth a thread's fresh list
+    // the set-up: every contact new, none worth a thread's fresh list
+    const bool serial = threads_ == 1 || !update_history;
+    if (serial) {
       evaluate_serially(update_history, time, want_samples);
     } else {
       evaluate_in_parallel(update_history, time, want_samples);
     }
-    // the ledger's terms, in candidate order (a candidate apart adds none); the one-thread pass
-    // summed its own as it went (evaluate_serially)
+    // the ledger's terms, in candidate order (a candidate apart adds none); the single pass summed
+    // its own as it went (evaluate_serially)
     if constexpr (kUseLedger)
-      if (threads_ > 1 && update_history)
+      if (!serial)
         book_.ledger().add_pass(candidates_.size(), [&](std::size_t k) { return touched(k) ? terms_[k] : PassTerms{}; },
                                 update_history, threads_, s_.dt);
     if (rolling_on_) add_rolling_torques(update_history);
