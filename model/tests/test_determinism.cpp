@@ -33,12 +33,12 @@ std::string masked(std::string s, bool mask_threads) {
   return s;
 }
 
-fs::path run(const std::string& case_file, const std::string& out, int threads) {
+fs::path run(const std::string& case_file, const std::string& out, int threads,
+             const std::string& sets = "--set output.final=true") {
   const fs::path dir = fs::temp_directory_path() / ("demv_determinism_" + std::to_string(::getpid())) / out;
   fs::remove_all(dir);
-  const std::string cmd = std::string(DEMV_BIN) + " run " + DEMV_SOURCE_DIR + "/cases/" + case_file +
-                          " --set output.final=true --threads " + std::to_string(threads) + " --out " + dir.string() +
-                          " > /dev/null";
+  const std::string cmd = std::string(DEMV_BIN) + " run " + DEMV_SOURCE_DIR + "/cases/" + case_file + " " + sets +
+                          " --threads " + std::to_string(threads) + " --out " + dir.string() + " > /dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   return dir;
 }
@@ -76,15 +76,11 @@ INSTANTIATE_TEST_SUITE_P(Cases, Determinism,
 // 1024): the one-thread pass sums its terms as they come (SparseBlockedSum), the threaded pass keeps them
 // by candidate and sums them after (blocked_sum); both give the same energy.csv at every 10th step.
 TEST(Determinism, LedgerSumsBeyondOneBlockGiveTheSameBitsOnOneAndTwoThreads) {
-  const fs::path dir = fs::temp_directory_path() / ("demv_determinism_bed_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
   std::string energy[2];
+  fs::path out;
   for (const int threads : {1, 2}) {
-    const fs::path out = dir / std::to_string(threads);
-    const std::string cmd = std::string(DEMV_BIN) + " run " + DEMV_SOURCE_DIR + "/cases/bench/settled_bed_1k.yaml" +
-                            " --set time.steps=100 --set output.every=10 --set output.energy=true --threads " +
-                            std::to_string(threads) + " --out " + out.string() + " > /dev/null";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    out = run("bench/settled_bed_1k.yaml", "bed_" + std::to_string(threads), threads,
+              "--set time.steps=100 --set output.every=10 --set output.energy=true");
     energy[threads - 1] = slurp(out / "energy.csv");
     std::smatch m;
     const std::string summary = slurp(out / "summary.json");
@@ -93,7 +89,7 @@ TEST(Determinism, LedgerSumsBeyondOneBlockGiveTheSameBitsOnOneAndTwoThreads) {
   }
   EXPECT_EQ(std::count(energy[0].begin(), energy[0].end(), '\n'), 12);  // header, steps 0, 10, ..., 100
   EXPECT_TRUE(energy[0] == energy[1]) << "energy.csv differs between 1 and 2 threads";
-  fs::remove_all(dir);
+  fs::remove_all(out.parent_path());
 }
 
 }  // namespace
